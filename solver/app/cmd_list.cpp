@@ -1,0 +1,64 @@
+// ep1d list — every named choice, read from the registry tables (nothing is listed by hand here).
+#include <array>
+#include <iostream>
+
+#include "cli.hpp"
+#include "ep1d/core/eos.hpp"
+#include "ep1d/core/material.hpp"
+#include "ep1d/core/options.hpp"
+#include "ep1d/io/model_json.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 1> kSpecs{{{"json", false, false, "print JSON instead of text"}}};
+
+template <NamedChoice E>
+io::OrderedJson table_json() {
+  io::OrderedJson a = io::OrderedJson::array();
+  for (const auto& c : choices(E{})) a.push_back({{"name", c.name}, {"summary", c.summary}});
+  return a;
+}
+
+template <NamedChoice E>
+void print_table(std::ostream& os, std::string_view title) {
+  os << title << ":\n";
+  for (const auto& c : choices(E{})) os << "  " << c.name << std::string(16 - std::min<std::size_t>(15, c.name.size()), ' ') << c.summary << "\n";
+}
+
+}  // namespace
+
+int cmd_list(std::span<const std::string> argv) {
+  const Args args(argv, kSpecs, 0);
+  const std::array<std::string_view, 3> eos_types{MieGruneisen::type_name, IdealGas::type_name,
+                                                  StiffenedGas::type_name};
+  if (args.flag("json")) {
+    io::OrderedJson o;
+    o["solvers"] = table_json<RiemannSolverKind>();
+    o["wave_speeds"] = table_json<WaveSpeeds>();
+    o["reconstructions"] = table_json<Reconstruction>();
+    o["weights"] = table_json<WenoWeights>();
+    o["variables"] = table_json<ReconVariables>();
+    o["time"] = table_json<TimeIntegrator>();
+    o["stress_updates"] = table_json<StressUpdate>();
+    o["materials"] = io::OrderedJson::array();
+    for (const auto name : builtin_material_names()) o["materials"].push_back(io::to_json(builtin_material(name)));
+    o["eos_types"] = eos_types;
+    std::cout << o.dump(2) << "\n";
+    return kExitOk;
+  }
+  print_table<RiemannSolverKind>(std::cout, "solvers (--solver, scheme.riemann)");
+  print_table<WaveSpeeds>(std::cout, "wave-speed strategies (--wave-speeds, scheme.wave_speeds)");
+  print_table<Reconstruction>(std::cout, "reconstructions (scheme.reconstruction)");
+  print_table<WenoWeights>(std::cout, "WENO weights (scheme.weights)");
+  print_table<ReconVariables>(std::cout, "reconstruction variables (scheme.variables)");
+  print_table<TimeIntegrator>(std::cout, "time integrators (scheme.time)");
+  print_table<StressUpdate>(std::cout, "stress updates (scheme.stress_update)");
+  std::cout << "materials (built in):\n";
+  for (const auto name : builtin_material_names()) std::cout << "  " << io::to_json(builtin_material(name)).dump() << "\n";
+  std::cout << "EOS types:\n";
+  for (const auto t : eos_types) std::cout << "  " << t << "\n";
+  return kExitOk;
+}
+
+}  // namespace ep1d::cli

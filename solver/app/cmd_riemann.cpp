@@ -1,0 +1,86 @@
+// ep1d riemann — one Riemann problem, or a batch (one JSON problem per line). A contract that
+// scripts rely on: see README.md and solver/CONVENTIONS.md.
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "cli.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/core/options.hpp"
+#include "ep1d/io/model_json.hpp"
+#include "ep1d/riemann/riemann.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 5> kSpecs{{
+    {"solver", true, false, "Riemann solver name (ep1d list)"},
+    {"wave-speeds", true, false, "wave-speed strategy (default: paper)"},
+    {"left", true, false, "left state as JSON"},
+    {"right", true, false, "right state as JSON"},
+    {"batch", true, false, "file with one {\"left\": STATE, \"right\": STATE} per line"},
+}};
+
+bool all_finite(const RiemannResult& r) {
+  const double v[] = {r.u_star, r.sigma_star, r.sigma_star_right, r.left_star.rho, r.left_star.p,
+                      r.left_star.e, r.right_star.rho, r.right_star.p, r.right_star.e,
+                      r.lambda_left, r.lambda_right};
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+io::OrderedJson solve_one(const io::Json& left, const io::Json& right, RiemannSolverKind solver, WaveSpeeds ws) {
+  const auto l = io::parse_state(left, "left");
+  const auto r = io::parse_state(right, "right");
+  const RiemannResult res = solve_riemann(solver, ws, l.state, r.state, l.material, r.material);
+  if (!all_finite(res)) throw PhysicsError("the solver returned a non-finite result for these states");
+  return io::riemann_to_json(res, solver, ws);
+}
+
+}  // namespace
+
+int cmd_riemann(std::span<const std::string> argv) {
+  const Args args(argv, kSpecs, 0);
+  const RiemannSolverKind solver = parse_choice<RiemannSolverKind>(args.required("solver"), "--solver");
+  const WaveSpeeds ws = parse_choice<WaveSpeeds>(args.value("wave-speeds").value_or("paper"), "--wave-speeds");
+
+  if (const auto batch = args.value("batch")) {
+    if (args.value("left") || args.value("right"))
+      throw InputError("--batch", "cannot be combined with --left/--right");
+    std::ifstream in(*batch);
+    if (!in) throw InputError("--batch", *batch + ": cannot open file");
+    std::string line;
+    std::size_t lineno = 0, failures = 0;
+    while (std::getline(in, line)) {
+      ++lineno;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines carry no problem
+      const std::string where = *batch + ":" + std::to_string(lineno);
+      try {
+        const io::Json problem = io::parse_json_text(line, "");
+        io::ObjectReader r(problem, "");
+        const io::Json& left = r.at("left");
+        const io::Json& right = r.at("right");
+        r.finish();
+        std::cout << solve_one(left, right, solver, ws).dump() << "\n";
+      } catch (const std::exception& e) {
+        ++failures;
+        std::cout << io::OrderedJson{{"error", where + ": " + e.what()}}.dump() << "\n";
+      }
+    }
+    std::cout.flush();
+    if (failures) {
+      std::cerr << "ep1d riemann: " << failures << " problem(s) could not be solved\n";
+      return kExitCheckFailed;
+    }
+    return kExitOk;
+  }
+
+  const io::Json left = io::parse_json_text(args.required("left"), "--left");
+  const io::Json right = io::parse_json_text(args.required("right"), "--right");
+  std::cout << solve_one(left, right, solver, ws).dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace ep1d::cli

@@ -1,0 +1,21 @@
+// The command table: one line per command. Keep it sorted by workflow, not alphabetically.
+#include <array>
+
+#include "cli.hpp"
+
+namespace ep1d::cli {
+
+std::span<const Command> commands() {
+  static constexpr std::array<Command, 2> kCommands{{
+      {"riemann", "solve Riemann problems (one, or a batch file of JSON lines)",
+       "ep1d riemann --solver NAME [--wave-speeds NAME] --left STATE --right STATE\n"
+       "ep1d riemann --solver NAME [--wave-speeds NAME] --batch FILE\n"
+       "  STATE: {\"rho\": ..., \"u\": ..., \"p\": ..., \"s_xx\": ..., \"material\": NAME or {...}}",
+       cmd_riemann},
+      {"list", "list the named choices: solvers, wave speeds, schemes, materials, EOS types", "ep1d list [--json]",
+       cmd_list},
+  }};
+  return kCommands;
+}
+
+}  // namespace ep1d::cli

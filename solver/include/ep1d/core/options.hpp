@@ -1,0 +1,95 @@
+// ep1d/core/options.hpp — every numerical choice of ep1d, in one struct.
+//
+// Each field is a named choice (registry.hpp) or a number. The defaults are the paper's scheme
+// (section 4: MHLLCEP with its wave speeds (3.37), characteristic WENO3 with the Liu et al. 2018
+// indicators, TVD-RK3 (4.19)-(4.21), CFL 0.5) and live here only. Every output and golden records
+// the resolved struct (io/options_json.hpp).
+#pragma once
+
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "ep1d/core/registry.hpp"
+
+namespace ep1d {
+
+// ---- Riemann solver ---------------------------------------------------------------------------
+enum class RiemannSolverKind { mhllcep, hllce, exact };
+inline constexpr std::array<Choice<RiemannSolverKind>, 3> kRiemannSolvers{{
+    {"mhllcep", RiemannSolverKind::mhllcep, "Liu-Cheng-Li 2019 multi-material HLLC with elastic and plastic waves (sigma* continuous)"},
+    {"hllce", RiemannSolverKind::hllce, "Cheng 2016 HLLC with elastic waves (p* continuous; sigma* may jump)"},
+    {"exact", RiemannSolverKind::exact, "exact elastic-plastic Riemann solver (the harness's oracle)"},
+}};
+constexpr std::span<const Choice<RiemannSolverKind>> choices(RiemannSolverKind) noexcept { return kRiemannSolvers; }
+constexpr std::string_view choice_kind(RiemannSolverKind) noexcept { return "riemann solver"; }
+
+// ---- Wave-speed estimate (a strategy shared by the HLLC-type solvers) -------------------------
+enum class WaveSpeeds { paper, plastic_aware, exact_shock };
+inline constexpr std::array<Choice<WaveSpeeds>, 3> kWaveSpeeds{{
+    {"paper", WaveSpeeds::paper, "(3.37),(3.63),(3.77),(3.85): elastic c, 0 inside min/max"},
+    {"plastic-aware", WaveSpeeds::plastic_aware, "as paper, but the plastic sound speed for a yielded state"},
+    {"exact-shock", WaveSpeeds::exact_shock, "two-shock estimate: speeds from the exact wave curves at the exact star state"},
+}};
+constexpr std::span<const Choice<WaveSpeeds>> choices(WaveSpeeds) noexcept { return kWaveSpeeds; }
+constexpr std::string_view choice_kind(WaveSpeeds) noexcept { return "wave-speed strategy"; }
+
+// ---- Reconstruction ---------------------------------------------------------------------------
+enum class Reconstruction { first_order, weno3 };
+inline constexpr std::array<Choice<Reconstruction>, 2> kReconstructions{{
+    {"first-order", Reconstruction::first_order, "piecewise constant (Godunov); forward Euler in time"},
+    {"weno3", Reconstruction::weno3, "third-order WENO (NOTES section 4)"},
+}};
+constexpr std::span<const Choice<Reconstruction>> choices(Reconstruction) noexcept { return kReconstructions; }
+constexpr std::string_view choice_kind(Reconstruction) noexcept { return "reconstruction"; }
+
+enum class WenoWeights { js, z, liu };
+inline constexpr std::array<Choice<WenoWeights>, 3> kWenoWeights{{
+    {"js", WenoWeights::js, "Jiang-Shu: alpha_k = d_k/(eps + beta_k)^2, eps = 1e-6"},
+    {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40"},
+    {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13])"},
+}};
+constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
+constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
+
+enum class ReconVariables { characteristic, primitive };
+inline constexpr std::array<Choice<ReconVariables>, 2> kReconVariables{{
+    {"characteristic", ReconVariables::characteristic, "paper 4.1.1: project onto the eigenvectors of J (3.3) of cell i"},
+    {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx)"},
+}};
+constexpr std::span<const Choice<ReconVariables>> choices(ReconVariables) noexcept { return kReconVariables; }
+constexpr std::string_view choice_kind(ReconVariables) noexcept { return "reconstruction variables"; }
+
+// ---- Time integration -------------------------------------------------------------------------
+enum class TimeIntegrator { ssprk3, euler };
+inline constexpr std::array<Choice<TimeIntegrator>, 2> kTimeIntegrators{{
+    {"ssprk3", TimeIntegrator::ssprk3, "Shu-Osher TVD-RK3 (4.19)-(4.21), radial return after every stage"},
+    {"euler", TimeIntegrator::euler, "forward Euler (first-order runs)"},
+}};
+constexpr std::span<const Choice<TimeIntegrator>> choices(TimeIntegrator) noexcept { return kTimeIntegrators; }
+constexpr std::string_view choice_kind(TimeIntegrator) noexcept { return "time integrator"; }
+
+// ---- Deviatoric-stress update -----------------------------------------------------------------
+enum class StressUpdate { rate, exact_log };
+inline constexpr std::array<Choice<StressUpdate>, 2> kStressUpdates{{
+    {"rate", StressUpdate::rate, "(4.15): ds/dt = (4/3) mu (u*_{i+1/2} - u*_{i-1/2}) / dx_i"},
+    {"exact-log", StressUpdate::exact_log, "s <- s - (4/3) mu ln(rho_new/rho_old) (the authors' code)"},
+}};
+constexpr std::span<const Choice<StressUpdate>> choices(StressUpdate) noexcept { return kStressUpdates; }
+constexpr std::string_view choice_kind(StressUpdate) noexcept { return "stress update"; }
+
+/// The one options struct. Riemann-level tools read the first two fields; the scheme reads all.
+struct Options {
+  RiemannSolverKind riemann = RiemannSolverKind::mhllcep;
+  WaveSpeeds wave_speeds = WaveSpeeds::paper;
+  Reconstruction reconstruction = Reconstruction::weno3;
+  WenoWeights weights = WenoWeights::liu;
+  ReconVariables variables = ReconVariables::characteristic;
+  TimeIntegrator time = TimeIntegrator::ssprk3;
+  StressUpdate stress_update = StressUpdate::rate;
+  double cfl = 0.5;
+
+  friend constexpr bool operator==(const Options&, const Options&) = default;
+};
+
+}  // namespace ep1d

@@ -1,0 +1,191 @@
+// ep1d/riemann/mhllcep.hpp — MHLLCEP: the multi-material HLLC-type Riemann solver with elastic and
+// plastic waves.
+//
+// References: Liu, Cheng & Li (2019), sections 3.5-3.6 ("the paper"): (3.33)-(3.37) predictor,
+// (3.45)-(3.60) yield state behind an elastic precursor, (3.61)-(3.93) corrector, summary 3.6.
+// Resolutions of the paper's typos (NOTES.md section 2): item 1 (sign of u-tilde: the summary's),
+// item 2 (case-4 ordering: precursors outermost), item 7 (the Hugoniot also on the tension branch),
+// item 10 (a state within round-off of the yield surface counts as yielded).
+//
+// Structure (Fig. 1-4): up to two elastic precursors L -> L~, R -> R~ (exact Rankine-Hugoniot to
+// the yield density), then HLLC waves lambda_l, lambda_r from L~, R~ to the star states, and the
+// contact u*. sigma*_l = sigma*_r by construction (3.18); p* and s* may jump at the contact.
+//
+// The wave speeds are a policy: `PaperSpeedPolicy` implements the `paper` and `plastic-aware`
+// strategies; ep1d/exact provides the `exact-shock` policy. A policy has
+//   SpeedPair predictor(const State& l, const State& r) const;                 // step 1 speeds
+//   SpeedPair corrector(const State& l~, const State& r~, bool plastic_l, bool plastic_r) const;
+#pragma once
+
+#include <cmath>
+
+#include "ep1d/core/material.hpp"
+#include "ep1d/core/state.hpp"
+#include "ep1d/core/strength.hpp"
+#include "ep1d/riemann/riemann.hpp"
+#include "ep1d/riemann/wave_speeds.hpp"
+
+namespace ep1d {
+
+/// The `paper` and `plastic-aware` wave-speed strategies as an MHLLCEP speed policy.
+template <LinearEos EL, LinearEos ER>
+struct PaperSpeedPolicy {
+  const Medium<EL>& ml;
+  const Medium<ER>& mr;
+  WaveSpeeds strategy;
+
+  [[nodiscard]] SpeedPair predictor(const State& l, const State& r) const noexcept {
+    return estimate_wave_speeds(l, r, ml, mr, strategy);  // (3.37)
+  }
+  [[nodiscard]] SpeedPair corrector(const State& l, const State& r, bool plastic_l, bool plastic_r) const noexcept {
+    // (3.63)/(3.77)/(3.85). A yield state L~ sits on the yield surface, so plastic-aware uses c_pl there.
+    const double c_l = std::sqrt(strategy == WaveSpeeds::plastic_aware && (plastic_l || at_yield(ml, l.s))
+                                     ? plastic_sound_speed2(ml, l) : elastic_sound_speed2(ml, l));
+    const double c_r = std::sqrt(strategy == WaveSpeeds::plastic_aware && (plastic_r || at_yield(mr, r.s))
+                                     ? plastic_sound_speed2(mr, r) : elastic_sound_speed2(mr, r));
+    return davis_bounds(l.u, c_l, r.u, c_r);
+  }
+};
+
+namespace mhllcep_detail {
+
+/// HLLC contact speed from the two linear momentum relations sigma* = sigma_K - m_K (u* - u_K),
+/// m_K = rho_K (lambda_K - u_K): (3.33) / (3.61) / (3.75) / (3.86).
+[[nodiscard]] inline double contact_speed(const State& l, const State& r, double lambda_l, double lambda_r) noexcept {
+  const double m_l = l.rho * (lambda_l - l.u);
+  const double m_r = r.rho * (lambda_r - r.u);
+  return (l.sigma() - r.sigma() + m_l * l.u - m_r * r.u) / (m_l - m_r);
+}
+
+/// Density behind an HLLC wave of speed lambda from state K (mass jump condition): (3.34) / (3.62).
+[[nodiscard]] inline double star_density(const State& k, double lambda, double u_star) noexcept {
+  return k.rho * (k.u - lambda) / (u_star - lambda);
+}
+
+/// The state behind an elastic precursor that takes K to the yield surface (3.45)-(3.60), with the
+/// summary's signs (NOTES section 2 item 1). `side` = -1 for a left (1-)wave, +1 for a right (3-)wave.
+/// Returns the yield state and the precursor speed (3.50).
+struct YieldState {
+  State w;
+  double lambda;  ///< precursor speed (3.50)
+};
+
+template <LinearEos E>
+[[nodiscard]] inline YieldState yield_state(const Medium<E>& m, const State& k, double e_k, bool compression,
+                                               double side) noexcept {
+  // Step 2a (3.48)-(3.49): s~ on the yield surface; rho~ from the elastic path (3.26).
+  const double s_y = compression ? -m.s_yield() : m.s_yield();
+  const double rho_y = elastic_density_at(s_y, k.s, k.rho, m.mu);
+  // (3.56)-(3.58) for any p = A + B e: e~ - e_K = -(sigma_K + sigma~) tau / 2, tau = 1/rho_K - 1/rho~
+  // (tau = 1/t of (3.54)); sigma~ = -(A + B e~) + s~ is linear in e~, so e~ in closed form.
+  const double tau = 1.0 / k.rho - 1.0 / rho_y;
+  const LinearInE lin = m.eos.linear(rho_y);
+  const double e_y = (e_k - 0.5 * tau * (k.sigma() + s_y - lin.A)) / (1.0 - 0.5 * tau * lin.B);
+  const double p_y = lin.A + lin.B * e_y;
+  const double sigma_y = -p_y + s_y;
+  // (3.59)-(3.60), summary signs: a left wave slows the material on compression, a right wave speeds it.
+  const double du = std::sqrt(std::fmax(0.0, (k.sigma() - sigma_y) * tau));
+  const double u_y = compression ? k.u + side * du : k.u - side * du;
+  // (3.50) precursor speed from the mass jump.
+  const double lambda = (rho_y * u_y - k.rho * k.u) / (rho_y - k.rho);
+  return {{rho_y, u_y, p_y, s_y}, lambda};
+}
+
+}  // namespace mhllcep_detail
+
+/// MHLLCEP with an explicit speed policy (see the file comment).
+template <LinearEos EL, LinearEos ER, class SpeedPolicy>
+[[nodiscard]] RiemannResult mhllcep_solve(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
+                                          const SpeedPolicy& speeds) noexcept {
+  using namespace mhllcep_detail;
+  RiemannResult out;
+  const double e_l = internal_energy(ml.eos, l.rho, l.p);
+  const double e_r = internal_energy(mr.eos, r.rho, r.p);
+
+  // Step 1 (3.33)-(3.37): predict the star state assuming no plastic wave (Assumption 1).
+  const SpeedPair pred = speeds.predictor(l, r);
+  const double u_hat = contact_speed(l, r, pred.lambda_left, pred.lambda_right);
+  const double rho_hat_l = star_density(l, pred.lambda_left, u_hat);
+  const double rho_hat_r = star_density(r, pred.lambda_right, u_hat);
+
+  // Step 1c (3.36): deviators along the elastic path; Step 2 (3.6, item 2): a side carries a plastic
+  // wave when its state is inside the yield surface and the predicted star deviator is not.
+  State lt = l, rt = r;  // L~, R~ (= L, R without a plastic wave)
+  double e_lt = e_l, e_rt = e_r;
+  bool yielded_hat_l = false, yielded_hat_r = false;
+  if (ml.strength) {
+    const double s_hat = elastic_deviator(l.s, l.rho, rho_hat_l, ml.mu);
+    yielded_hat_l = std::abs(s_hat) >= ml.s_yield();
+    out.plastic_left = yielded_hat_l && !at_yield(ml, l.s);
+    if (out.plastic_left) {
+      // Step 2a (3.45)-(3.60): the state behind the left elastic precursor.
+      const auto y = yield_state(ml, l, e_l, rho_hat_l > l.rho, -1.0);
+      lt = y.w;
+      e_lt = internal_energy(ml.eos, lt.rho, lt.p);
+      out.lambda_precursor_left = y.lambda;
+    }
+  }
+  if (mr.strength) {
+    const double s_hat = elastic_deviator(r.s, r.rho, rho_hat_r, mr.mu);
+    yielded_hat_r = std::abs(s_hat) >= mr.s_yield();
+    out.plastic_right = yielded_hat_r && !at_yield(mr, r.s);
+    if (out.plastic_right) {
+      // Step 2b (3.71)-(3.74): the state behind the right elastic precursor.
+      const auto y = yield_state(mr, r, e_r, rho_hat_r > r.rho, +1.0);
+      rt = y.w;
+      e_rt = internal_energy(mr.eos, rt.rho, rt.p);
+      out.lambda_precursor_right = y.lambda;
+    }
+  }
+  out.yield_left = {lt.rho, lt.u, lt.p, lt.s, e_lt};
+  out.yield_right = {rt.rho, rt.u, rt.p, rt.s, e_rt};
+
+  // Step 3a (3.85)-(3.86): corrector speeds from L~, R~, and the contact.
+  const SpeedPair corr = speeds.corrector(lt, rt, out.plastic_left, out.plastic_right);
+  const double u_star = contact_speed(lt, rt, corr.lambda_left, corr.lambda_right);
+  // Step 3b (3.87): densities behind the inner waves.
+  const double rho_l = star_density(lt, corr.lambda_left, u_star);
+  const double rho_r = star_density(rt, corr.lambda_right, u_star);
+
+  // Step 3c (summary 3.6, (3.64)/(3.78)/(3.88)-(3.91)): a side whose predicted deviator reached the
+  // yield surface keeps s~ (the yield value, or the input's own yield-surface value); otherwise the
+  // elastic path from L~; then the radial return (3.40).
+  double s_l = 0.0, s_r = 0.0;
+  if (ml.strength)
+    s_l = radial_return(yielded_hat_l ? lt.s : elastic_deviator(lt.s, lt.rho, rho_l, ml.mu), ml.Y0);
+  if (mr.strength)
+    s_r = radial_return(yielded_hat_r ? rt.s : elastic_deviator(rt.s, rt.rho, rho_r, mr.mu), mr.Y0);
+
+  // Step 3d (3.92): sigma* from the left momentum relation (equal to the right one by (3.86)).
+  const double sigma_star = lt.sigma() - lt.rho * (corr.lambda_left - lt.u) * (u_star - lt.u);
+  // Step 3e (3.93): p = s - sigma on each side; e from each side's EOS.
+  const double p_l = s_l - sigma_star;
+  const double p_r = s_r - sigma_star;
+
+  out.u_star = u_star;
+  out.sigma_star = sigma_star;
+  out.sigma_star_right = sigma_star;
+  out.left_star = {rho_l, u_star, p_l, s_l, internal_energy(ml.eos, rho_l, p_l)};
+  out.right_star = {rho_r, u_star, p_r, s_r, internal_energy(mr.eos, rho_r, p_r)};
+  out.lambda_left = corr.lambda_left;
+  out.lambda_right = corr.lambda_right;
+  return out;
+}
+
+/// MHLLCEP behind the one Riemann signature (paper and plastic-aware strategies; exact-shock is
+/// provided by ep1d/exact through mhllcep_solve with its own policy).
+/// MHLLCEP with the exact-shock strategy (defined in ep1d/exact; not a hot-loop path).
+[[nodiscard]] RiemannResult mhllcep_exact_shock(const State& l, const State& r, const Material& ml,
+                                                const Material& mr);
+
+struct MhllcepSolver {
+  static constexpr std::string_view name = "mhllcep";
+  template <LinearEos EL, LinearEos ER>
+  [[nodiscard]] RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
+                                         WaveSpeeds strategy) const {
+    if (strategy == WaveSpeeds::exact_shock) return mhllcep_exact_shock(l, r, to_material(ml), to_material(mr));
+    return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER>{ml, mr, strategy});
+  }
+};
+
+}  // namespace ep1d

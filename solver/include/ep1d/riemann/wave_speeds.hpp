@@ -1,0 +1,47 @@
+// ep1d/riemann/wave_speeds.hpp — the wave-speed estimate, a named strategy shared by the
+// HLLC-type solvers (in the manner of Trixi.jl's FluxHLL(min_max_speed)).
+//
+// References: the paper, (3.37), (3.63), (3.77), (3.85): lambda_l = min(u_l - c_l, u_r - c_r, 0),
+// lambda_r = max(u_l + c_l, u_r + c_r, 0), with the elastic c of (3.5) evaluated at the states
+// that bound the star region. NOTES.md section 2 item 8.
+//
+//   paper          elastic c at both states, 0 inside min/max                   (default)
+//   plastic-aware  as paper, but c_pl (no shear term) for a state on the yield surface
+//   exact-shock    from the exact wave curves at the exact star state (ep1d/exact; the two-shock
+//                  estimate); not computed here.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "ep1d/core/material.hpp"
+#include "ep1d/core/options.hpp"
+#include "ep1d/core/state.hpp"
+
+namespace ep1d {
+
+struct SpeedPair {
+  double lambda_left;
+  double lambda_right;
+};
+
+/// Characteristic speed of one state for the chosen strategy: the elastic c, or for
+/// plastic-aware the plastic c when the state is on the yield surface.
+template <LinearEos E>
+[[nodiscard]] inline double signal_speed(const Medium<E>& m, const State& w, WaveSpeeds strategy) noexcept {
+  const bool plastic = strategy == WaveSpeeds::plastic_aware && at_yield(m, w.s);
+  return std::sqrt(plastic ? plastic_sound_speed2(m, w) : elastic_sound_speed2(m, w));
+}
+
+/// (3.37)/(3.63)/(3.77)/(3.85) with signal speeds c_l, c_r already evaluated.
+[[nodiscard]] inline SpeedPair davis_bounds(double u_l, double c_l, double u_r, double c_r) noexcept {
+  return {std::min({u_l - c_l, u_r - c_r, 0.0}), std::max({u_l + c_l, u_r + c_r, 0.0})};
+}
+
+template <LinearEos EL, LinearEos ER>
+[[nodiscard]] inline SpeedPair estimate_wave_speeds(const State& l, const State& r, const Medium<EL>& ml,
+                                                    const Medium<ER>& mr, WaveSpeeds strategy) noexcept {
+  return davis_bounds(l.u, signal_speed(ml, l, strategy), r.u, signal_speed(mr, r, strategy));
+}
+
+}  // namespace ep1d

@@ -1,0 +1,10 @@
+# The verification suite mirrors solver/src: one folder per library component, each with its own
+# CMakeLists.txt registering its GoogleTest executables (ctest/Ep1dTesting.cmake).
+add_library(ep1d_test_support INTERFACE)
+target_include_directories(ep1d_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
+foreach(component core io riemann exact scheme harness app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
