@@ -108,12 +108,13 @@ template <LinearEos E>
   return plastic_sound_speed2(m, w) + (4.0 / 3.0) * m.mu / w.rho;
 }
 
-/// True when |s| is on the yield surface (within a relative tolerance: NOTES section 2 item 10,
-/// a state after a radial return sits on the surface only to round-off).
+/// True when |s| is on the yield surface, to round-off (NOTES section 2 item 10). A deviator that
+/// went through (3.26) carries an absolute error ~ mu eps (the log of a ratio near 1 times
+/// (4/3) mu), so the band is 1e-12 (s_yield + mu): ~0.05 Pa for copper, far below any physical s.
 template <LinearEos E>
 [[nodiscard]] inline bool at_yield(const Medium<E>& m, double s) noexcept {
-  constexpr double rel_tol = 1e-12;
-  return m.strength && std::abs(s) >= m.s_yield() * (1.0 - rel_tol);
+  constexpr double tol = 1e-12;
+  return m.strength && std::abs(s) >= m.s_yield() - tol * (m.s_yield() + m.mu);
 }
 
 }  // namespace ep1d

@@ -1,0 +1,35 @@
+// Strength model (core/strength.hpp): the radial return (3.40) and the elastic path (3.26), (3.49).
+#include <gtest/gtest.h>
+
+#include "ep1d/core/strength.hpp"
+#include "ep1d_test.hpp"
+
+namespace ep1d {
+namespace {
+
+TEST(Strength, RadialReturnClampsToVonMises) {
+  constexpr double y0 = 9e7;
+  EXPECT_EQ(radial_return(0.0, y0), 0.0);
+  EXPECT_EQ(radial_return(5e7, y0), 5e7);
+  EXPECT_EQ(radial_return(7e7, y0), 6e7);
+  EXPECT_EQ(radial_return(-7e7, y0), -6e7);
+  EXPECT_EQ(radial_return(1.0, 0.0), 0.0);
+}
+
+TEST(Strength, ElasticPathInvertsYieldDensity) {
+  // (3.49) is the inverse of (3.26): following the elastic path to the yield density gives the
+  // yield stress back. ln(rho/rho0) of a ratio near 1 carries an absolute error of ~eps, which
+  // (4/3) mu multiplies: the round-off scale is mu eps (1e-5 Pa for copper), not Y0 eps.
+  constexpr double mu = 4.5e10, y0 = 9e7;
+  for (double s0 : {-5e7, 0.0, 3e7}) {
+    for (double target : {-2 * y0 / 3, 2 * y0 / 3}) {
+      const double rho = elastic_density_at(target, s0, 8930.0, mu);
+      EXPECT_NEAR(elastic_deviator(s0, 8930.0, rho, mu), target, 16 * test::kEps * mu);
+    }
+  }
+  // Copper from rest (issue 2): 8930 exp(Y0 / (2 mu)) = 8938.934466...
+  EXPECT_NEAR(elastic_density_at(-2 * y0 / 3, 0.0, 8930.0, mu), 8938.934466, 1e-6);
+}
+
+}  // namespace
+}  // namespace ep1d
