@@ -24,7 +24,14 @@ function(ep1d_add_gtest target)
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    TEST_LIST ${target}_TESTS
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  # Labels: gtest_discover_tests (CMake 3.25) flattens a list-valued LABELS property, so the labels
+  # are set by a second CTest include file that runs after discovery, on the discovered test list.
+  set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+  file(WRITE ${label_file}
+    "if(DEFINED ${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
 # ep1d_add_cli_test(<name> COMMAND <args...> LABELS <labels...> [WILL_FAIL] [PASS_REGEX r] [TIMEOUT s])
