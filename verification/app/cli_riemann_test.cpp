@@ -1,0 +1,141 @@
+// The `ep1d riemann` and `ep1d list` contracts (README, CONVENTIONS.md): the real executable is
+// run and its output parsed, in single and batch mode, with bad inputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "ep1d/riemann/solvers.hpp"
+
+namespace ep1d {
+namespace {
+
+struct CliResult {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+CliResult run(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  const fs::path err_file = fs::temp_directory_path() / ("ep1d_cli_err_" + std::to_string(::getpid()));
+  std::string cmd = quote(EP1D_CLI);
+  for (const auto& a : args) cmd += " " + quote(a);
+  cmd += " 2>" + quote(err_file.string());
+  CliResult r{};
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  fs::remove(err_file);
+  return r;
+}
+
+const std::string kCuLeft = R"({"rho": 8930, "u": 20, "p": 1e5, "s_xx": 0, "material": "copper"})";
+const std::string kCuRight = R"({"rho": 8930, "u": -20, "p": 1e5, "s_xx": 0, "material": "copper"})";
+
+TEST(CliRiemann, SingleProblemFollowsTheContract) {
+  for (const char* solver : {"mhllcep", "hllce"}) {
+    const CliResult r = run({"riemann", "--solver", solver, "--left", kCuLeft, "--right", kCuRight});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"solver", "wave_speeds", "u_star", "sigma_star", "left_star", "right_star", "lambda_left",
+                            "lambda_right", "plastic_left", "plastic_right"})
+      EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* key : {"rho", "u", "p", "s_xx", "e"}) {
+      EXPECT_TRUE(j["left_star"].contains(key)) << key;
+      EXPECT_TRUE(j["right_star"].contains(key)) << key;
+    }
+    EXPECT_EQ(j["solver"], solver);
+    EXPECT_EQ(j["wave_speeds"], "paper");
+    EXPECT_EQ(j.contains("sigma_star_right"), std::string(solver) == "hllce");
+    // The CLI prints what the library computes, to the last bit (shortest round-trip digits).
+    const RiemannResult lib = solve_riemann(parse_choice<RiemannSolverKind>(solver, "solver"), WaveSpeeds::paper,
+                                            {8930, 20, 1e5, 0}, {8930, -20, 1e5, 0}, builtin_material("copper"),
+                                            builtin_material("copper"));
+    EXPECT_EQ(j["u_star"].get<double>(), lib.u_star);
+    EXPECT_EQ(j["sigma_star"].get<double>(), lib.sigma_star);
+    EXPECT_EQ(j["left_star"]["rho"].get<double>(), lib.left_star.rho);
+  }
+}
+
+TEST(CliRiemann, BatchModeKeepsOrderAndReportsFailuresPerLine) {
+  namespace fs = std::filesystem;
+  const fs::path batch = fs::temp_directory_path() / ("ep1d_batch_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream f(batch);
+    f << R"({"left": )" << kCuLeft << R"(, "right": )" << kCuRight << "}\n";
+    f << R"({"left": {"rho": -1, "u": 0, "p": 0, "material": "copper"}, "right": )" << kCuRight << "}\n";
+    f << "\n";
+    f << R"({"left": )" << kCuRight << R"(, "right": )" << kCuLeft << "}\n";
+    f << "not json\n";
+  }
+  const CliResult r = run({"riemann", "--solver", "mhllcep", "--wave-speeds", "plastic-aware", "--batch", batch.string()});
+  fs::remove(batch);
+  EXPECT_NE(r.exit_code, 0);
+  std::istringstream lines(r.out);
+  std::vector<nlohmann::json> out;
+  for (std::string line; std::getline(lines, line);) out.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(out.size(), 4u);  // the blank line carries no problem
+  EXPECT_EQ(out[0]["wave_speeds"], "plastic-aware");
+  EXPECT_TRUE(out[1].contains("error"));
+  EXPECT_NE(out[1]["error"].get<std::string>().find(":2: left.rho"), std::string::npos) << out[1];
+  EXPECT_TRUE(out[2].contains("u_star"));
+  EXPECT_GT(out[2]["sigma_star"].get<double>(), 0.0);  // the separating problem (tension): order kept
+  EXPECT_LT(out[0]["sigma_star"].get<double>(), 0.0);
+  EXPECT_TRUE(out[3].contains("error"));
+}
+
+TEST(CliRiemann, BadInputExitsWithTwoAndNamesTheField) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {{"riemann", "--solver", "roe", "--left", kCuLeft, "--right", kCuRight}, "--solver: unknown riemann solver \"roe\""},
+      {{"riemann", "--solver", "mhllcep", "--wave-speeds", "fast", "--left", kCuLeft, "--right", kCuRight}, "--wave-speeds: unknown wave-speed strategy"},
+      {{"riemann", "--solver", "mhllcep", "--left", kCuLeft}, "--right: missing required option"},
+      {{"riemann", "--solver", "mhllcep", "--left", R"({"rho": 0, "u": 0, "p": 0, "material": "copper"})", "--right", kCuRight}, "left.rho"},
+      {{"riemann", "--solver", "mhllcep", "--left", R"({"rho": 8930, "u": 0, "p": 1e5, "material": "gold"})", "--right", kCuRight}, "left.material: unknown material \"gold\""},
+      {{"riemann", "--solver", "mhllcep", "--left", "{", "--right", kCuRight}, "--left: malformed JSON"},
+      {{"riemann", "--solver", "mhllcep", "--left", kCuLeft, "--right", kCuRight, "--frobnicate"}, "--frobnicate: unknown option"},
+      {{"riemann", "--solver", "mhllcep", "--batch", "/nonexistent/batch.jsonl"}, "cannot open file"},
+  };
+  for (const auto& c : cases) {
+    const CliResult r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.expect;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << "stderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // Numbers JSON cannot hold are rejected by the parser, so a non-finite state cannot enter.
+  EXPECT_EQ(run({"riemann", "--solver", "mhllcep", "--left", R"({"rho": NaN, "u": 0, "p": 0, "material": "copper"})", "--right", kCuRight}).exit_code, 2);
+}
+
+TEST(CliList, ListsEveryRegistryTable) {
+  const CliResult r = run({"list", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["solvers"].size(), kRiemannSolvers.size());
+  EXPECT_EQ(j["wave_speeds"].size(), kWaveSpeeds.size());
+  EXPECT_EQ(j["materials"].size(), builtin_material_names().size());
+  EXPECT_EQ(j["eos_types"].size(), 3u);
+  EXPECT_EQ(j["solvers"][0]["name"], "mhllcep");
+}
+
+}  // namespace
+}  // namespace ep1d
