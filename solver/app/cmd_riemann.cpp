@@ -19,7 +19,7 @@ constexpr std::array<OptionSpec, 5> kSpecs{{
     {"wave-speeds", true, false, "wave-speed strategy (default: paper)"},
     {"left", true, false, "left state as JSON"},
     {"right", true, false, "right state as JSON"},
-    {"batch", true, false, "file with one {\"left\": STATE, \"right\": STATE} per line"},
+    {"batch", true, false, "file with one {[\"name\": LABEL,] \"left\": STATE, \"right\": STATE} per line"},
 }};
 
 bool all_finite(const RiemannResult& r) {
@@ -60,10 +60,17 @@ int cmd_riemann(std::span<const std::string> argv) {
       try {
         const io::Json problem = io::parse_json_text(line, "");
         io::ObjectReader r(problem, "");
+        const auto name = r.optional_string("name");  // an optional label, echoed first
         const io::Json& left = r.at("left");
         const io::Json& right = r.at("right");
         r.finish();
-        std::cout << solve_one(left, right, solver, ws).dump() << "\n";
+        io::OrderedJson result = solve_one(left, right, solver, ws);
+        if (name) {
+          io::OrderedJson labelled{{"name", *name}};
+          labelled.update(result);
+          result = std::move(labelled);
+        }
+        std::cout << result.dump() << "\n";
       } catch (const std::exception& e) {
         ++failures;
         std::cout << io::OrderedJson{{"error", where + ": " + e.what()}}.dump() << "\n";
