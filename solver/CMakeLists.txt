@@ -16,4 +16,6 @@ target_link_libraries(ep1d PRIVATE ep1d::lib)
 # Provenance baked into outputs and goldens (git SHA is read at run time when available).
 target_compile_definitions(ep1d_lib PRIVATE
   EP1D_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
-  EP1D_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  EP1D_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  EP1D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EP1D_VERSION="${PROJECT_VERSION}")

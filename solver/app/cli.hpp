@@ -52,5 +52,6 @@ struct Command {
 // Commands.
 int cmd_riemann(std::span<const std::string> args);
 int cmd_list(std::span<const std::string> args);
+int cmd_report(std::span<const std::string> args);
 
 }  // namespace ep1d::cli
