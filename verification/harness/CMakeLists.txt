@@ -1,0 +1,3 @@
+ep1d_add_gtest(ep1d_harness_tests
+  SOURCES convergence_test.cpp
+  LABELS unit convergence)
