@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "ep1d/core/error.hpp"
 #include "ep1d/core/options.hpp"
+#include "ep1d/exact/exact.hpp"
 #include "ep1d/io/model_json.hpp"
 #include "ep1d/riemann/riemann.hpp"
 
@@ -31,12 +32,39 @@ bool all_finite(const RiemannResult& r) {
   return true;
 }
 
+// The exact solver's wave list, in x order: {"side", "kind", "speed" | "head"/"tail", "state"}
+// ("state": the state behind the wave, towards the contact; for the contact, the left star state).
+io::OrderedJson exact_waves_json(const io::StateWithMaterial& l, const io::StateWithMaterial& r) {
+  const exact::ExactSolution x = exact::solve_exact(l.state, r.state, l.material, r.material);
+  io::OrderedJson waves = io::OrderedJson::array();
+  const std::size_t nl = x.left_waves().size();
+  std::size_t i = 0;
+  for (const exact::Wave& w : x.waves()) {
+    io::OrderedJson j;
+    j["side"] = i < nl ? "left" : (i == nl ? "contact" : "right");
+    j["kind"] = name_of(w.kind);
+    if (exact::is_fan(w.kind)) {
+      j["head"] = w.head;
+      j["tail"] = w.tail;
+    } else {
+      j["speed"] = w.speed();
+    }
+    j["state"] = io::to_json(w.behind);
+    if (w.kind == exact::WaveKind::contact) j["state"] = io::to_json(x.left_star);
+    waves.push_back(std::move(j));
+    ++i;
+  }
+  return waves;
+}
+
 io::OrderedJson solve_one(const io::Json& left, const io::Json& right, RiemannSolverKind solver, WaveSpeeds ws) {
   const auto l = io::parse_state(left, "left");
   const auto r = io::parse_state(right, "right");
   const RiemannResult res = solve_riemann(solver, ws, l.state, r.state, l.material, r.material);
   if (!all_finite(res)) throw PhysicsError("the solver returned a non-finite result for these states");
-  return io::riemann_to_json(res, solver, ws);
+  io::OrderedJson out = io::riemann_to_json(res, solver, ws);
+  if (solver == RiemannSolverKind::exact) out["waves"] = exact_waves_json(l, r);
+  return out;
 }
 
 }  // namespace

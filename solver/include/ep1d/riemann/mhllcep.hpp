@@ -15,9 +15,12 @@
 // strategies; ep1d/exact provides the `exact-shock` policy. A policy has
 //   SpeedPair predictor(const State& l, const State& r) const;                 // step 1 speeds
 //   SpeedPair corrector(const State& l~, const State& r~, bool plastic_l, bool plastic_r) const;
+// and optionally (the exact-shock policy only)
+//   PlasticClassification classification() const;   // overrides Step 2's classification
 #pragma once
 
 #include <cmath>
+#include <concepts>
 
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
@@ -26,6 +29,24 @@
 #include "ep1d/riemann/wave_speeds.hpp"
 
 namespace ep1d {
+
+/// Step 2's decisions for both sides, supplied by a speed policy that knows the exact wave
+/// structure (exact-shock). The paper's rule (summary 3.6 item 2: "inside the yield surface and the
+/// predicted deviator is not") cannot express an overdriven plastic shock (yield predicted, but no
+/// precursor: the single shock from L must be used) nor reverse yielding from a state on the opposite
+/// yield surface (at_yield(s_L), yet a precursor exists). A policy without `classification()` leaves
+/// Step 2 exactly as the paper has it (the same operations: the paper and plastic-aware paths are
+/// bit-identical).
+struct PlasticClassification {
+  bool plastic_left = false, plastic_right = false;      ///< an elastic precursor L -> L~ (R -> R~)
+  bool yielded_left = false, yielded_right = false;      ///< Step 3c keeps s~ (the paper's |s^_*| >= 2Y0/3)
+  bool compression_left = false, compression_right = false;  ///< direction of the precursor (3.48)
+};
+
+template <class P>
+concept ClassifyingSpeedPolicy = requires(const P& p) {
+  { p.classification() } -> std::same_as<PlasticClassification>;
+};
 
 /// The `paper` and `plastic-aware` wave-speed strategies as an MHLLCEP speed policy.
 template <LinearEos EL, LinearEos ER>
@@ -113,29 +134,40 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
   State lt = l, rt = r;  // L~, R~ (= L, R without a plastic wave)
   double e_lt = e_l, e_rt = e_r;
   bool yielded_hat_l = false, yielded_hat_r = false;
+  bool compression_l = rho_hat_l > l.rho, compression_r = rho_hat_r > r.rho;
   if (ml.strength) {
     const double s_hat = elastic_deviator(l.s, l.rho, rho_hat_l, ml.mu);
     yielded_hat_l = std::abs(s_hat) >= ml.s_yield();
     out.plastic_left = yielded_hat_l && !at_yield(ml, l.s);
-    if (out.plastic_left) {
-      // Step 2a (3.45)-(3.60): the state behind the left elastic precursor.
-      const auto y = yield_state(ml, l, e_l, rho_hat_l > l.rho, -1.0);
-      lt = y.w;
-      e_lt = internal_energy(ml.eos, lt.rho, lt.p);
-      out.lambda_precursor_left = y.lambda;
-    }
   }
   if (mr.strength) {
     const double s_hat = elastic_deviator(r.s, r.rho, rho_hat_r, mr.mu);
     yielded_hat_r = std::abs(s_hat) >= mr.s_yield();
     out.plastic_right = yielded_hat_r && !at_yield(mr, r.s);
-    if (out.plastic_right) {
-      // Step 2b (3.71)-(3.74): the state behind the right elastic precursor.
-      const auto y = yield_state(mr, r, e_r, rho_hat_r > r.rho, +1.0);
-      rt = y.w;
-      e_rt = internal_energy(mr.eos, rt.rho, rt.p);
-      out.lambda_precursor_right = y.lambda;
-    }
+  }
+  if constexpr (ClassifyingSpeedPolicy<SpeedPolicy>) {
+    // exact-shock: the policy knows the exact wave structure (see PlasticClassification).
+    const PlasticClassification c = speeds.classification();
+    out.plastic_left = ml.strength && c.plastic_left;
+    out.plastic_right = mr.strength && c.plastic_right;
+    yielded_hat_l = c.yielded_left;
+    yielded_hat_r = c.yielded_right;
+    compression_l = c.compression_left;
+    compression_r = c.compression_right;
+  }
+  if (out.plastic_left) {
+    // Step 2a (3.45)-(3.60): the state behind the left elastic precursor.
+    const auto y = yield_state(ml, l, e_l, compression_l, -1.0);
+    lt = y.w;
+    e_lt = internal_energy(ml.eos, lt.rho, lt.p);
+    out.lambda_precursor_left = y.lambda;
+  }
+  if (out.plastic_right) {
+    // Step 2b (3.71)-(3.74): the state behind the right elastic precursor.
+    const auto y = yield_state(mr, r, e_r, compression_r, +1.0);
+    rt = y.w;
+    e_rt = internal_energy(mr.eos, rt.rho, rt.p);
+    out.lambda_precursor_right = y.lambda;
   }
   out.yield_left = {lt.rho, lt.u, lt.p, lt.s, e_lt};
   out.yield_right = {rt.rho, rt.u, rt.p, rt.s, e_rt};

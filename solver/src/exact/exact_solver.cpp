@@ -1,0 +1,347 @@
+// The exact elastic-plastic Riemann solver: the outer root in sigma*, half problems, sampling, and
+// the adapter behind the one Riemann signature. See ep1d/exact/exact.hpp (method) and
+// ep1d/exact/wave_curve.hpp (the wave curves, with equation references).
+#include "ep1d/exact/exact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/riemann/exact_adapter.hpp"
+
+namespace ep1d::exact {
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+/// toms748 stopping rule for the outer root: the bracket is below sigma_rel times the stress scale.
+struct SigmaTolerance {
+  double floor;
+  bool operator()(double a, double b) const noexcept {
+    return std::abs(a - b) <= Tolerances::sigma_rel * std::fmax(std::fmax(std::abs(a), std::abs(b)), floor);
+  }
+};
+
+template <LinearEos E>
+SideModel side_model(const Medium<E>& m, const ThermoState& k) {
+  return {Eos{m.eos}, m.mu, m.Y0, m.strength, true, k};
+}
+
+template <LinearEos E>
+ThermoState initial_state(const Medium<E>& m, const State& w, Side side) {
+  if (!(w.rho > 0.0) || !std::isfinite(w.rho) || !std::isfinite(w.p) || !std::isfinite(w.u) || !std::isfinite(w.s))
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " state: not a finite state with rho > 0");
+  if (!(w.rho < m.eos.rho_max()))
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " state: density at or beyond the EOS singularity");
+  const ThermoState k = with_energy(m, w);
+  const double c2 = sound_speed2(m, k.rho, k.e, k.s, false);
+  if (!(c2 > 0.0))
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " state: c^2 = " + fmt(c2) + " <= 0");
+  return k;
+}
+
+/// u behind the side's wave(s) at sigma; nullopt beyond the tension end of the curve.
+template <LinearEos E>
+std::optional<double> u_of_sigma(const SideCurve<E>& c, double sigma) {
+  const auto rho = c.invert_sigma(sigma);
+  if (!rho) return std::nullopt;
+  const double u = c.at(*rho).w.u;
+  if (!std::isfinite(u))
+    throw PhysicsError(std::string("exact solver, ") + side_name(c.side()) +
+                       " side: the rarefaction reaches c^2 <= 0 (at rho = " + fmt(*rho) + ")");
+  return u;
+}
+
+/// Acoustic impedance rho c of a state (elastic c).
+template <LinearEos E>
+double impedance(const Medium<E>& m, const ThermoState& k) {
+  return k.rho * std::sqrt(sound_speed2(m, k.rho, k.e, k.s, false));
+}
+
+/// Step 2 (the outer root): G(sigma) increasing, nullopt beyond the tension end; `cap()` returns the
+/// largest reachable sigma. Brackets from the acoustic guess sigma0 by geometric expansion, then toms748.
+template <class G, class Cap>
+double root_in_sigma(G&& g, Cap&& cap, double sigma0, double width, double floor, const char* cavitation) {
+  std::optional<double> g0 = g(sigma0);
+  double lo, hi, glo, ghi;
+  if (g0 && *g0 == 0.0) return sigma0;
+  if (g0 && *g0 > 0.0) {
+    hi = sigma0;
+    ghi = *g0;
+    double d = width;
+    for (int i = 0;; ++i) {
+      lo = sigma0 - d;
+      glo = *g(lo);  // compression is always reachable (or throws at the EOS limit)
+      if (glo <= 0.0) break;
+      hi = lo;
+      ghi = glo;
+      d *= 4.0;
+      if (i > 200) throw PhysicsError("exact solver: no bracket for sigma* in compression");
+    }
+  } else {
+    double d = width;
+    if (g0) {
+      lo = sigma0;
+      glo = *g0;
+    } else {
+      lo = std::nan("");
+      glo = std::nan("");
+    }
+    for (int i = 0;; ++i) {
+      hi = sigma0 + d;
+      std::optional<double> gh = g0 ? g(hi) : std::optional<double>{};
+      if (!gh) {
+        // beyond a side's tension end: the largest reachable sigma decides (cavitation or a bracket)
+        const double sc = cap();
+        if (g0 && !(sc > lo)) throw PhysicsError(cavitation);
+        hi = sc;
+        gh = g(hi);
+        if (!gh || *gh < 0.0) throw PhysicsError(cavitation);
+        if (!g0) {
+          // sigma0 itself was unreachable: search down from the cap for a lower bracket
+          double dd = width;
+          for (int k = 0;; ++k) {
+            lo = hi - dd;
+            glo = *g(lo);
+            if (glo <= 0.0) break;
+            dd *= 4.0;
+            if (k > 200) throw PhysicsError("exact solver: no bracket for sigma*");
+          }
+        }
+        ghi = *gh;
+        break;
+      }
+      ghi = *gh;
+      if (ghi >= 0.0) break;
+      lo = hi;
+      glo = ghi;
+      d *= 4.0;
+      if (i > 200) throw PhysicsError(cavitation);
+    }
+  }
+  const auto f = [&](double s) {
+    const auto v = g(s);
+    if (!v) throw PhysicsError("exact solver: sigma left the reachable range inside the bracket");
+    return *v;
+  };
+  return bracketed_root(f, lo, hi, glo, ghi, SigmaTolerance{floor}, "sigma* at the contact");
+}
+
+template <LinearEos E>
+void check_star(const Medium<E>& m, const ThermoState& w, Side side) {
+  const double c2 = sound_speed2(m, w.rho, w.e, w.s, m.strength && at_yield(m, w.s));
+  if (!(c2 > 0.0) || !std::isfinite(w.p))
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " star state: c^2 = " + fmt(c2) +
+                       " <= 0 (rho = " + fmt(w.rho) + ", p = " + fmt(w.p) + ")");
+}
+
+template <LinearEos EL, LinearEos ER>
+ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr) {
+  // Step 1: the two wave curves.
+  const ThermoState kl = initial_state(ml, l, Side::left);
+  const ThermoState kr = initial_state(mr, r, Side::right);
+  const SideCurve<EL> cl(ml, kl, Side::left);
+  const SideCurve<ER> cr(mr, kr, Side::right);
+
+  // Step 2: G(sigma) = u_L - u_R = 0 from the acoustic guess.
+  const double zl = impedance(ml, kl), zr = impedance(mr, kr);
+  const double sigma0 = (zl * zr * (kr.u - kl.u) + zr * kl.sigma() + zl * kr.sigma()) / (zl + zr);
+  const double amp = std::fmax(std::abs(kl.sigma() - kr.sigma()), zl * zr / (zl + zr) * std::abs(kl.u - kr.u));
+  const double width = std::fmax(std::fmax(std::abs(sigma0 - kl.sigma()), std::abs(sigma0 - kr.sigma())),
+                                 1e-6 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma()))) + 1e-300);
+  const double floor = 1e-3 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma())));
+  const auto g = [&](double s) -> std::optional<double> {
+    const auto ul = u_of_sigma(cl, s);
+    if (!ul) return std::nullopt;
+    const auto ur = u_of_sigma(cr, s);
+    if (!ur) return std::nullopt;
+    return *ul - *ur;
+  };
+  const auto cap = [&] {
+    const auto tl = cl.tension_limit();
+    const auto tr = cr.tension_limit();
+    return std::fmin(tl.second, tr.second);
+  };
+  const double sigma = root_in_sigma(g, cap, sigma0, width, floor,
+                                     "exact solver: cavitation: the materials separate (no star state with "
+                                     "u_L* = u_R* before the tension end of the wave curves: c^2 -> 0 or vacuum)");
+
+  // Step 3: the star states and the waves.
+  const CurvePoint pl = cl.at(*cl.invert_sigma(sigma));
+  const CurvePoint pr = cr.at(*cr.invert_sigma(sigma));
+  ExactSolution out;
+  out.sigma_star = sigma;
+  out.u_star = 0.5 * (pl.w.u + pr.w.u);
+  out.contact_residual = std::abs(pl.w.u - pr.w.u);
+  out.left_star = pl.w;
+  out.right_star = pr.w;
+  out.left_star.u = out.right_star.u = out.u_star;
+  check_star(ml, out.left_star, Side::left);
+  check_star(mr, out.right_star, Side::right);
+  out.set_sides(side_model(ml, kl), side_model(mr, kr));
+  for (int i = 0; i < pl.n; ++i) out.push_wave(pl.waves[i], true);
+  out.push_wave({WaveKind::contact, out.u_star, out.u_star, out.left_star, out.right_star}, false);
+  for (int i = pr.n - 1; i >= 0; --i) out.push_wave(pr.waves[i], false);
+  return out;
+}
+
+template <LinearEos E>
+ExactSolution solve_half(const State& w, const Medium<E>& m, Side side, bool imposed_velocity, double value) {
+  const ThermoState k = initial_state(m, w, side);
+  const SideCurve<E> c(m, k, side);
+  double sigma;
+  if (imposed_velocity) {
+    // G(sigma) increasing: left material: u_L(sigma) - u_p; right material: u_p - u_R(sigma).
+    const double z = impedance(m, k);
+    // acoustic guess: left material (sign -1): u = u_K + (sigma - sigma_K)/z  =>  sigma0 = sigma_K + z (u_p - u_K) * (+1)
+    // right material (sign +1): u = u_K - (sigma - sigma_K)/z =>  sigma0 = sigma_K - z (u_p - u_K)
+    const double s0 = side == Side::left ? k.sigma() + z * (value - k.u) : k.sigma() - z * (value - k.u);
+    const double amp = z * std::abs(value - k.u);
+    const double width = std::fmax(std::abs(s0 - k.sigma()), 1e-6 * std::fmax(amp, std::abs(k.sigma())) + 1e-300);
+    const double floor = 1e-3 * std::fmax(amp, std::abs(k.sigma()));
+    const auto g = [&](double s) -> std::optional<double> {
+      const auto u = u_of_sigma(c, s);
+      if (!u) return std::nullopt;
+      return side == Side::left ? *u - value : value - *u;
+    };
+    const auto cap = [&] { return c.tension_limit().second; };
+    sigma = root_in_sigma(g, cap, s0, width, floor,
+                          "exact solver: cavitation: the material cannot follow the piston (tension end of the "
+                          "wave curve reached)");
+  } else {
+    sigma = value;
+  }
+  const auto rho = c.invert_sigma(sigma);
+  if (!rho)
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " side: sigma = " + fmt(sigma) +
+                       " Pa is beyond the tension end of the wave curve (c^2 -> 0 or vacuum)");
+  const CurvePoint p = c.at(*rho);
+  if (!std::isfinite(p.w.u))
+    throw PhysicsError(std::string("exact solver, ") + side_name(side) + " side: the rarefaction reaches c^2 <= 0");
+  ExactSolution out;
+  out.sigma_star = sigma;
+  out.u_star = imposed_velocity ? value : p.w.u;
+  out.contact_residual = std::abs(out.u_star - p.w.u);
+  ThermoState star = p.w;
+  star.u = out.u_star;
+  check_star(m, star, side);
+  out.left_star = out.right_star = star;
+  SideModel none;
+  if (side == Side::left) {
+    out.set_sides(side_model(m, k), none);
+    for (int i = 0; i < p.n; ++i) out.push_wave(p.waves[i], true);
+    out.push_wave({WaveKind::boundary, out.u_star, out.u_star, star, star}, false);
+  } else {
+    out.set_sides(none, side_model(m, k));
+    out.push_wave({WaveKind::boundary, out.u_star, out.u_star, star, star}, false);
+    for (int i = p.n - 1; i >= 0; --i) out.push_wave(p.waves[i], false);
+  }
+  return out;
+}
+
+}  // namespace
+
+ExactSolution solve_exact(const State& left, const State& right, const Material& left_material,
+                          const Material& right_material) {
+  return with_media(left_material, right_material,
+                    [&](const auto& ml, const auto& mr) { return solve_pair(left, right, ml, mr); });
+}
+
+ExactSolution solve_piston(const State& state, const Material& material, Side side, double u_piston) {
+  return with_medium(material, [&](const auto& m) { return solve_half(state, m, side, true, u_piston); });
+}
+
+ExactSolution solve_free_surface(const State& state, const Material& material, Side side, double sigma_imposed) {
+  return with_medium(material, [&](const auto& m) { return solve_half(state, m, side, false, sigma_imposed); });
+}
+
+// ---- Sampling ---------------------------------------------------------------------------------
+
+namespace {
+
+ThermoState fan_state(const SideModel& sm, Side side, const Wave& w, double xi) {
+  return std::visit(
+      [&](const auto& eos) {
+        using E = std::remove_cvref_t<decltype(eos)>;
+        const Medium<E> m{eos, sm.mu, sm.Y0, sm.strength};
+        const bool plastic = w.kind == WaveKind::plastic_rarefaction;
+        ThermoState a = w.ahead;
+        if (plastic) a.s = m.s_yield();
+        const Fan<E> fan(m, a, family_sign(side), plastic);
+        const auto h = [&](double rho) { return fan.char_speed(fan.state(rho)) - xi; };
+        const auto tol = boost::math::tools::eps_tolerance<double>(Tolerances::root_bits);
+        const double rho = bracketed_root(h, w.behind.rho, a.rho, w.tail - xi, w.head - xi, tol, "fan sample");
+        return fan.state(rho);
+      },
+      sm.eos);
+}
+
+}  // namespace
+
+ThermoState ExactSolution::sample(double xi) const {
+  // Step 4: walk the waves in x order.
+  const std::size_t nl = n_left_;
+  if (left_.present) {
+    for (std::size_t i = 0; i < nl; ++i) {
+      const Wave& w = waves_[i];
+      if (xi < w.head) return w.ahead;
+      if (is_fan(w.kind) && xi < w.tail) return fan_state(left_, Side::left, w, xi);
+    }
+  }
+  if (xi < u_star) return left_star;
+  if (!right_.present) return right_star;
+  for (std::size_t i = nl + 1; i < n_; ++i) {
+    const Wave& w = waves_[i];
+    if (xi < w.tail) return w.behind;
+    if (is_fan(w.kind) && xi < w.head) return fan_state(right_, Side::right, w, xi);
+  }
+  return right_.ahead;
+}
+
+}  // namespace ep1d::exact
+
+namespace ep1d {
+
+RiemannResult exact_riemann_result(const State& l, const State& r, const Material& ml, const Material& mr) {
+  const exact::ExactSolution x = exact::solve_exact(l, r, ml, mr);
+  RiemannResult out;
+  out.u_star = x.u_star;
+  out.sigma_star = x.sigma_star;
+  out.sigma_star_right = x.sigma_star;
+  out.left_star = x.left_star;
+  out.right_star = x.right_star;
+  const auto lw = x.left_waves();
+  const auto rw = x.right_waves();
+  // lambda_left/right: the wave adjacent to the star region (a fan's tail); no wave: the characteristic.
+  out.lambda_left = lw.empty() ? l.u - std::sqrt(with_media(ml, mr, [&](const auto& a, const auto&) {
+                                   return elastic_sound_speed2(a, l); }))
+                               : lw.back().tail;
+  out.lambda_right = rw.empty() ? r.u + std::sqrt(with_media(ml, mr, [&](const auto&, const auto& b) {
+                                    return elastic_sound_speed2(b, r); }))
+                                : rw.front().tail;
+  // plastic_*: a two-wave side (elastic precursor / elastic fan ahead of a plastic wave), as in MHLLCEP.
+  if (lw.size() == 2) {
+    out.plastic_left = true;
+    out.yield_left = lw[0].behind;
+    out.lambda_precursor_left = lw[0].head;
+  } else {
+    out.yield_left = with_media(ml, mr, [&](const auto& a, const auto&) { return with_energy(a, l); });
+  }
+  if (rw.size() == 2) {
+    out.plastic_right = true;
+    out.yield_right = rw[1].behind;
+    out.lambda_precursor_right = rw[1].head;
+  } else {
+    out.yield_right = with_media(ml, mr, [&](const auto&, const auto& b) { return with_energy(b, r); });
+  }
+  return out;
+}
+
+}  // namespace ep1d
