@@ -52,6 +52,7 @@ struct Command {
 // Commands.
 int cmd_riemann(std::span<const std::string> args);
 int cmd_list(std::span<const std::string> args);
+int cmd_run(std::span<const std::string> args);
 int cmd_report(std::span<const std::string> args);
 
 }  // namespace ep1d::cli

@@ -1,0 +1,93 @@
+// ep1d run — run a scene with the Lagrangian scheme (a contract: README, io/scene_json.hpp).
+//   ep1d run SCENE.json [--cells N] [--set PATH=VALUE]... [--out FILE]
+// Output JSON to FILE (atomically) or to stdout. A progress bar goes to stderr when stderr is a
+// terminal. A blow-up throws PhysicsError (exit 3) and writes no output.
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <unistd.h>
+
+#include "cli.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/io/json_reader.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d/scheme/run.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 3> kSpecs{{
+    {"cells", true, false, "total cell count N (every layer scaled in proportion to its length)"},
+    {"set", true, true, "PATH=VALUE override by JSON path, e.g. scheme.riemann=hllce, t_end=1e-6"},
+    {"out", true, false, "output file (written atomically); default stdout"},
+}};
+
+class Progress {
+ public:
+  explicit Progress(double t_end) : t_end_(t_end), start_(std::chrono::steady_clock::now()), last_(start_) {}
+  void operator()(std::size_t step, double t) {
+    const auto now = std::chrono::steady_clock::now();
+    if (t < t_end_ && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double frac = t / t_end_;
+    const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+    constexpr int width = 30;
+    const int filled = static_cast<int>(frac * width);
+    std::fprintf(stderr, "\r[%-*.*s] step %zu  t/t_end %5.1f%%  ETA %.1f s ", width, filled,
+                 "##############################", step, 100.0 * frac, eta);
+    if (t >= t_end_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  double t_end_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace
+
+int cmd_run(std::span<const std::string> argv) {
+  const Args args(argv, kSpecs, 1);
+  if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d run SCENE.json)");
+  const std::string file = args.positional()[0];
+
+  io::Json doc = io::read_json_file(file);
+  for (const auto& set : args.values("set")) io::apply_set(doc, set);
+  scheme::Scene scene;
+  try {
+    scene = io::parse_scene(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.path(), std::string(file) + ": " + e.what());
+  }
+  if (const auto cells = args.value("cells")) {
+    std::size_t n = 0;
+    try {
+      std::size_t used = 0;
+      const long long v = std::stoll(*cells, &used);
+      if (used != cells->size() || v < 1) throw std::invalid_argument("");
+      n = static_cast<std::size_t>(v);
+    } catch (const std::exception&) {
+      throw InputError("--cells", "expected a positive integer, got \"" + *cells + "\"");
+    }
+    scheme::scale_cells(scene, n);
+  }
+
+  scheme::RunControl control;
+  std::optional<Progress> progress;
+  if (::isatty(STDERR_FILENO)) {
+    progress.emplace(scene.t_end);
+    control.on_step = [&](std::size_t step, double t) { (*progress)(step, t); };
+  }
+  const scheme::RunResult result = scheme::run(scene, control);
+  const std::string text = io::run_to_json(result).dump() + "\n";
+  if (const auto out = args.value("out"))
+    io::write_file_atomic(*out, text);
+  else
+    std::cout << text;
+  return kExitOk;
+}
+
+}  // namespace ep1d::cli

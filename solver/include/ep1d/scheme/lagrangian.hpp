@@ -1,0 +1,138 @@
+// ep1d/scheme/lagrangian.hpp — the cell-centred Lagrangian scheme: the spatial operator L and the
+// time integrators.
+//
+// References: the paper, section 4: (4.2) nodes move with u*; (4.4)-(4.5) the semi-discrete
+// finite-volume form with the Lagrangian flux F = (0, -sigma*, -sigma* u*) (NOTES section 1);
+// (4.7)-(4.8) characteristic reconstruction (scheme/reconstruction.hpp); (4.15) the deviator rate
+// ds/dt = (4/3) mu (u*_{i+1/2} - u*_{i-1/2}) / dx_i; (4.16)-(4.18) ghost cells at material
+// interfaces; (4.19)-(4.21) the Shu-Osher SSPRK3 (TVD-RK3) stages with the indices of NOTES
+// item 4, nodes advanced with the same weights and the radial return (3.40) after every stage.
+// NOTES section 7 (time step from min_i dx_i / c_i; no allocation in the step loop).
+//
+// Named choices (core/options.hpp): Riemann solver and wave speeds; reconstruction first-order /
+// weno3 with weights js / z / liu in characteristic or primitive variables; time ssprk3 / euler;
+// stress update rate (4.15) / exact-log (s <- s - (4/3) mu ln(rho_new / rho_old) per Euler
+// sub-step: the authors' code). Boundaries (scene.hpp): periodic, piston, wall, free, transmissive.
+//
+// Choices the paper leaves open, made here (each documented where it is implemented):
+// - Boundary ghost cells for the reconstruction: wall and piston mirror the cell (u' = 2 u_b - u;
+//   rho, p, s equal); free and transmissive copy it.
+// - Piston and wall nodes: u* = u_b; sigma* from the Riemann problem between the face state and
+//   its mirror. Free nodes: sigma* = 0; u* from the one-sided problem solved with MHLLCEP's own
+//   linearisation (an elastic precursor to the yield state when the release yields, then one
+//   HLLC wave to sigma = 0): free_surface_velocity below.
+// - A reconstructed face state with rho <= 0 or a non-finite value falls back to the cell average
+//   for that cell (first order there); a reconstructed |s| beyond 2 Y0 / 3 is returned to the yield
+//   surface (3.40) before the Riemann solver sees it.
+// - HLLCE's sigma* may jump at a contact (NOTES section 3 item 4): each cell takes the stress on
+//   its own side of the contact, so HLLCE conserves momentum only where sigma*_l = sigma*_r.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "ep1d/core/material.hpp"
+#include "ep1d/core/options.hpp"
+#include "ep1d/core/state.hpp"
+#include "ep1d/riemann/mhllcep.hpp"
+#include "ep1d/riemann/wave_speeds.hpp"
+#include "ep1d/scheme/mesh.hpp"
+#include "ep1d/scheme/scene.hpp"
+
+namespace ep1d::scheme {
+
+/// The SSPRK3 tableau in Shu-Osher form, U^(k) = a_k U^(0) + b_k (U^(k-1) + dt L(U^(k-1)))
+/// (4.19)-(4.21); forward Euler is its first stage alone.
+struct ShuOsherStage {
+  double a, b;
+};
+inline constexpr ShuOsherStage kSsprk3[3] = {{0.0, 1.0}, {0.75, 0.25}, {1.0 / 3.0, 2.0 / 3.0}};
+inline constexpr ShuOsherStage kEuler[1] = {{0.0, 1.0}};
+
+/// Node velocity of a free surface (sigma* = 0) on the LEFT of a cell whose face state is w (the
+/// one-sided Riemann problem; mirror u -> -u for a free surface on the right).
+/// Step 1: one elastic wave u + c, sigma* = sigma - rho c (u* - u) = 0 (the HLLC momentum relation).
+/// Step 2: when the elastic path to that u* crosses the yield surface from inside, an elastic
+/// precursor to the yield state (3.45)-(3.60) first, then the same relation from the yield state
+/// with the corrector's speed (3.85). Exact for a release that is a single elastic shock-like
+/// wave; for a rarefaction it is MHLLCEP's approximation (NOTES item 7).
+template <LinearEos E>
+[[nodiscard]] inline double free_surface_velocity(const Medium<E>& m, const State& w, WaveSpeeds strategy) noexcept {
+  const double c = signal_speed(m, w, strategy);
+  const double u_hat = w.u + w.sigma() / (w.rho * c);
+  if (!m.strength || at_yield(m, w.s)) return u_hat;
+  const double lambda = w.u + c;
+  const double rho_hat = mhllcep_detail::star_density(w, lambda, u_hat);
+  const double s_hat = elastic_deviator(w.s, w.rho, rho_hat, m.mu);
+  if (std::abs(s_hat) < m.s_yield()) return u_hat;
+  const auto y = mhllcep_detail::yield_state(m, w, internal_energy(m.eos, w.rho, w.p), rho_hat > w.rho, +1.0);
+  const bool plastic_c = strategy == WaveSpeeds::plastic_aware;
+  const double c_y = std::sqrt(plastic_c ? plastic_sound_speed2(m, y.w) : elastic_sound_speed2(m, y.w));
+  return y.w.u + y.w.sigma() / (y.w.rho * c_y);
+}
+
+/// Integrated totals: mass, momentum, energy (sums over cells), per unit area.
+struct Totals {
+  double mass = 0.0, momentum = 0.0, energy = 0.0;
+};
+
+/// Time integrals of what the boundaries put in: momentum (the impulse, sigma*_right - sigma*_left)
+/// and energy (the work, (sigma* u*)_right - (sigma* u*)_left), advanced with the same Shu-Osher
+/// weights as the cells, so that total(t) - total(0) - boundary_work is round-off.
+struct BoundaryWork {
+  double momentum = 0.0, energy = 0.0;
+};
+
+/// The scheme on one mesh: owns the state and every work array (allocated once; step() allocates
+/// nothing). Not copyable on purpose (large); movable.
+class LagrangianScheme {
+ public:
+  LagrangianScheme(std::vector<Material> materials, Mesh mesh, Boundary left, Boundary right, const Options& options);
+  LagrangianScheme(const Scene& scene, const Options& options);
+
+  /// dt = cfl min_i dx_i / c_i (elastic c, (3.5)). Throws PhysicsError naming the cell when a cell
+  /// has blown up (rho <= 0, dx <= 0, c^2 <= 0 or a NaN); `step_index` and `t` go into the message.
+  [[nodiscard]] double stable_dt(std::size_t step_index, double t) const;
+  /// One time step of length dt with the configured integrator.
+  void step(double dt);
+  /// Evaluates the node Riemann problems at the current state (fills node_velocity()); no update.
+  void evaluate_nodes();
+
+  [[nodiscard]] const Mesh& mesh() const noexcept { return mesh_; }
+  [[nodiscard]] Mesh& mesh() noexcept { return mesh_; }
+  [[nodiscard]] const std::vector<Material>& materials() const noexcept { return materials_; }
+  [[nodiscard]] const Options& options() const noexcept { return options_; }
+  [[nodiscard]] Totals totals() const noexcept;
+  [[nodiscard]] const BoundaryWork& boundary_work() const noexcept { return work_; }
+  /// u* at every node from the last operator evaluation.
+  [[nodiscard]] const std::vector<double>& node_velocity() const noexcept { return u_star_; }
+
+  /// Primitive state of cell i (own EOS).
+  [[nodiscard]] State cell_state(std::size_t i) const;
+  [[nodiscard]] double cell_internal_energy(std::size_t i) const noexcept;
+
+  /// Work shared by the template kernels (lagrangian.cpp).
+  struct Impl;
+
+ private:
+  std::vector<Material> materials_;
+  Mesh mesh_;
+  Boundary left_, right_;
+  Options options_;
+  bool periodic_ = false;
+  bool any_strength_ = false;  ///< false: a fluid run; the stress update is skipped entirely
+
+  // Stage-start copies (U^(0) of (4.19)-(4.21)).
+  std::vector<double> x0_, momentum0_, energy0_, s0_;
+  BoundaryWork work_, work0_;
+  // Per-cell primitive work arrays.
+  std::vector<double> rho_, u_, p_;
+  // Face states: face_left_[f] is the state just left of node f (from cell f-1), face_right_[f]
+  // just right of it (from cell f).
+  std::vector<State> face_left_, face_right_;
+  // Node results: u*, and sigma* on each side of the contact.
+  std::vector<double> u_star_, sigma_left_, sigma_right_;
+};
+
+}  // namespace ep1d::scheme

@@ -1,0 +1,410 @@
+// The cell-centred Lagrangian scheme (scheme/lagrangian.hpp): operator L and the Shu-Osher stages.
+//
+// Dispatch: step() visits the Riemann solver kind and the reconstruction once per step; inside, each
+// segment (one material) is visited once per stage with with_medium, each interface with with_media.
+// The loops over cells and faces are statically typed: no virtual call, std::function or variant
+// visit per face, and no allocation (every array is sized in the constructor).
+#include "ep1d/scheme/lagrangian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/riemann/solvers.hpp"
+#include "ep1d/scheme/reconstruction.hpp"
+
+namespace ep1d::scheme {
+namespace {
+
+// ---- The reconstruction, as a type ------------------------------------------------------------
+struct FirstOrderTag {};
+template <WenoWeights W, ReconVariables V>
+struct WenoTag {
+  static constexpr WenoWeights weights = W;
+  static constexpr ReconVariables variables = V;
+};
+
+template <class F>
+void with_reconstruction(const Options& o, F&& f) {
+  if (o.reconstruction == Reconstruction::first_order) return f(FirstOrderTag{});
+  const auto by_weights = [&]<ReconVariables V>() {
+    switch (o.weights) {
+      case WenoWeights::js: return f(WenoTag<WenoWeights::js, V>{});
+      case WenoWeights::z: return f(WenoTag<WenoWeights::z, V>{});
+      case WenoWeights::liu: break;
+    }
+    return f(WenoTag<WenoWeights::liu, V>{});
+  };
+  if (o.variables == ReconVariables::primitive) return by_weights.template operator()<ReconVariables::primitive>();
+  return by_weights.template operator()<ReconVariables::characteristic>();
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+struct LagrangianScheme::Impl {
+  // ---- Step 1: primitives of every cell of a segment ---------------------------------------------
+  template <LinearEos E>
+  static void primitives(LagrangianScheme& S, const Medium<E>& m, const Segment& seg) {
+    const Mesh& mesh = S.mesh_;
+    for (std::size_t i = seg.begin; i < seg.end; ++i) {
+      const double dx = mesh.x[i + 1] - mesh.x[i];
+      const double rho = mesh.mass[i] / dx;
+      const double u = mesh.momentum[i] / mesh.mass[i];
+      const double e = mesh.energy[i] / mesh.mass[i] - 0.5 * u * u;
+      S.rho_[i] = rho;
+      S.u_[i] = u;
+      S.p_[i] = pressure(m.eos, rho, e);
+    }
+  }
+
+  [[nodiscard]] static State cell(const LagrangianScheme& S, std::size_t i) noexcept {
+    return {S.rho_[i], S.u_[i], S.p_[i], S.mesh_.s[i]};
+  }
+
+  /// Ghost cell for the own cell `own` standing in for the other-material neighbour `other`
+  /// (4.17)-(4.18): sigma and u from the real neighbour, p and rho reflected from the own cell,
+  /// so s' = sigma_other + p_own. A fluid own side has s = 0, so there p' = -sigma_other.
+  template <LinearEos E>
+  [[nodiscard]] static State interface_ghost(const LagrangianScheme& S, const Medium<E>& m, std::size_t own,
+                                             std::size_t other) noexcept {
+    const State wo = cell(S, other), wi = cell(S, own);
+    if (!m.strength) return {wi.rho, wo.u, -wo.sigma(), 0.0};
+    return {wi.rho, wo.u, wi.p, wo.sigma() + wi.p};
+  }
+
+  /// The boundary ghost of the end cell `i`: wall and piston mirror it (u' = 2 u_b - u), free and
+  /// transmissive copy it (zero gradient).
+  [[nodiscard]] static State boundary_ghost(const LagrangianScheme& S, const Boundary& b, std::size_t i) noexcept {
+    State g = cell(S, i);
+    if (b.kind == BoundaryKind::wall || b.kind == BoundaryKind::piston) g.u = 2.0 * b.u - g.u;
+    return g;
+  }
+
+  /// The stencil's stand-in for cell begin-1 (left) or end (right) of a segment.
+  template <LinearEos E>
+  [[nodiscard]] static State segment_ghost(const LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
+                                           bool left) noexcept {
+    const Mesh& mesh = S.mesh_;
+    const std::size_t n = mesh.cells();
+    const std::size_t own = left ? seg.begin : seg.end - 1;
+    const bool at_boundary = left ? seg.begin == 0 : seg.end == n;
+    if (at_boundary && !S.periodic_) return boundary_ghost(S, left ? S.left_ : S.right_, own);
+    const std::size_t other = at_boundary ? (left ? n - 1 : 0) : (left ? seg.begin - 1 : seg.end);
+    if (mesh.material[other] == seg.material) return cell(S, other);  // periodic wrap, same material
+    return interface_ghost(S, m, own, other);
+  }
+
+  // ---- Step 2: reconstruction of the face states of a segment ------------------------------------
+  template <LinearEos E>
+  static void store_faces(LagrangianScheme& S, const Medium<E>& m, std::size_t i, State minus, State plus) noexcept {
+    // minus: the state at x_{i-1/2}^+ ; plus: at x_{i+1/2}^-.
+    const auto bad = [](const State& w) {
+      return !(w.rho > 0.0) || !std::isfinite(w.rho) || !std::isfinite(w.u) || !std::isfinite(w.p) ||
+             !std::isfinite(w.s);
+    };
+    if (bad(minus) || bad(plus)) minus = plus = cell(S, i);  // first order in this cell
+    if (m.strength) {
+      minus.s = radial_return(minus.s, m.Y0);
+      plus.s = radial_return(plus.s, m.Y0);
+    } else {
+      minus.s = plus.s = 0.0;
+    }
+    S.face_right_[i] = minus;
+    S.face_left_[i + 1] = plus;
+  }
+
+  template <LinearEos E>
+  static void reconstruct(LagrangianScheme& S, [[maybe_unused]] const Medium<E>& m, const Segment& seg, FirstOrderTag) {
+    for (std::size_t i = seg.begin; i < seg.end; ++i) {
+      const State w = cell(S, i);
+      S.face_right_[i] = w;
+      S.face_left_[i + 1] = w;
+    }
+  }
+
+  template <LinearEos E, WenoWeights W, ReconVariables V>
+  static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg, WenoTag<W, V>) {
+    const State ghost_l = segment_ghost(S, m, seg, true);
+    const State ghost_r = segment_ghost(S, m, seg, false);
+    const Mesh& mesh = S.mesh_;
+    for (std::size_t i = seg.begin; i < seg.end; ++i) {
+      // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
+      const State wm = i == seg.begin ? ghost_l : cell(S, i - 1);
+      const State w0 = cell(S, i);
+      const State wp = i + 1 == seg.end ? ghost_r : cell(S, i + 1);
+      if constexpr (V == ReconVariables::primitive) {
+        // Component-wise WENO3 in (rho, u, p, s).
+        const State minus{weno3<W>(wp.rho, w0.rho, wm.rho), weno3<W>(wp.u, w0.u, wm.u), weno3<W>(wp.p, w0.p, wm.p),
+                          weno3<W>(wp.s, w0.s, wm.s)};
+        const State plus{weno3<W>(wm.rho, w0.rho, wp.rho), weno3<W>(wm.u, w0.u, wp.u), weno3<W>(wm.p, w0.p, wp.p),
+                         weno3<W>(wm.s, w0.s, wp.s)};
+        store_faces(S, m, i, minus, plus);
+      } else {
+        // Step 2a (4.7): W = L_i Q for the three stencil cells, L_i from the state of cell i. WENO3 is
+        // invariant under adding a constant, so the fields are taken relative to cell i,
+        // dW_k = L_i (Q_k - Q_i): the same reconstruction, without the cancellation of projecting
+        // absolute values (uniform data then reproduce Q_i exactly).
+        const EigenSystem es = eigensystem(m, w0);
+        const auto q_of = [&](std::size_t k, const State& w, bool real) -> Vec4 {
+          if (!real) return conserved(m, w);
+          const double E_spec = mesh.energy[k] / mesh.mass[k];
+          return Vec4(w.rho, w.rho * w.u, w.rho * E_spec, w.s);
+        };
+        const Vec4 q0 = q_of(i, w0, true);
+        const Vec4 cm = es.left * (q_of(i - 1, wm, i != seg.begin) - q0);
+        const Vec4 cp = es.left * (q_of(i + 1, wp, i + 1 != seg.end) - q0);
+        // Step 2b: WENO3 on each characteristic field.
+        Vec4 c_minus, c_plus;
+        for (int k = 0; k < 4; ++k) {
+          c_minus[k] = weno3<W>(cp[k], 0.0, cm[k]);
+          c_plus[k] = weno3<W>(cm[k], 0.0, cp[k]);
+        }
+        // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
+        store_faces(S, m, i, primitive(m, Vec4(q0 + es.right * c_minus)), primitive(m, Vec4(q0 + es.right * c_plus)));
+      }
+    }
+  }
+
+  // ---- Step 3: the Riemann problems at the nodes -------------------------------------------------
+  template <class Solver, LinearEos EL, LinearEos ER>
+  static void solve_node(LagrangianScheme& S, const Solver& solver, const Medium<EL>& ml, const Medium<ER>& mr,
+                         std::size_t f) {
+    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, S.options_.wave_speeds);
+    S.u_star_[f] = r.u_star;
+    S.sigma_left_[f] = r.sigma_star;
+    S.sigma_right_[f] = r.sigma_star_right;
+  }
+
+  /// A boundary node (not periodic). `left`: node 0 (the cell is to its right), else node N.
+  template <class Solver, LinearEos E>
+  static void boundary_node(LagrangianScheme& S, const Solver& solver, const Medium<E>& m, bool left) {
+    const std::size_t n = S.mesh_.cells();
+    const std::size_t f = left ? 0 : n;
+    const Boundary& b = left ? S.left_ : S.right_;
+    const State w = left ? S.face_right_[0] : S.face_left_[n];
+    const WaveSpeeds ws = S.options_.wave_speeds;
+    double u_star = 0.0, sigma = 0.0;
+    switch (b.kind) {
+      case BoundaryKind::piston:
+      case BoundaryKind::wall: {
+        // The node velocity is imposed; sigma* from the Riemann problem against the mirror state.
+        State g = w;
+        g.u = 2.0 * b.u - w.u;
+        const RiemannResult r = left ? solver(g, w, m, m, ws) : solver(w, g, m, m, ws);
+        u_star = b.u;
+        sigma = left ? r.sigma_star_right : r.sigma_star;
+        break;
+      }
+      case BoundaryKind::free: {
+        // sigma* = 0; u* from the one-sided problem (mirrored for a right surface).
+        if (left) {
+          u_star = free_surface_velocity(m, w, ws);
+        } else {
+          State wm = w;
+          wm.u = -w.u;
+          u_star = -free_surface_velocity(m, wm, ws);
+        }
+        sigma = 0.0;
+        break;
+      }
+      case BoundaryKind::transmissive: {
+        const RiemannResult r = solver(w, w, m, m, ws);
+        u_star = r.u_star;
+        sigma = left ? r.sigma_star_right : r.sigma_star;
+        break;
+      }
+      case BoundaryKind::periodic: break;  // handled by periodic_node
+    }
+    S.u_star_[f] = u_star;
+    S.sigma_left_[f] = sigma;
+    S.sigma_right_[f] = sigma;
+  }
+
+  template <class Solver, class Recon>
+  static void evaluate(LagrangianScheme& S, const Solver& solver, Recon recon) {
+    Mesh& mesh = S.mesh_;
+    const std::size_t n = mesh.cells();
+    const auto& segs = mesh.segments;
+    // Steps 1-2 per segment; one EOS dispatch per segment.
+    for (const Segment& seg : segs)
+      with_medium(S.materials_[seg.material], [&](const auto& m) { primitives(S, m, seg); });
+    for (const Segment& seg : segs)
+      with_medium(S.materials_[seg.material], [&](const auto& m) { reconstruct(S, m, seg, recon); });
+    // Step 3a: faces inside a segment (one material).
+    for (const Segment& seg : segs)
+      with_medium(S.materials_[seg.material], [&](const auto& m) {
+        for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, m, m, f);
+      });
+    // Step 3b: interfaces (4.1.3): the Riemann solver with the two materials.
+    for (std::size_t k = 0; k + 1 < segs.size(); ++k)
+      with_media(S.materials_[segs[k].material], S.materials_[segs[k + 1].material],
+                 [&](const auto& ml, const auto& mr) { solve_node(S, solver, ml, mr, segs[k].end); });
+    // Step 3c: the boundaries.
+    if (S.periodic_) {
+      with_media(S.materials_[mesh.material[n - 1]], S.materials_[mesh.material[0]],
+                 [&](const auto& ml, const auto& mr) {
+                   const RiemannResult r =
+                       solver(S.face_left_[n], S.face_right_[0], ml, mr, S.options_.wave_speeds);
+                   S.u_star_[0] = S.u_star_[n] = r.u_star;
+                   S.sigma_left_[0] = S.sigma_left_[n] = r.sigma_star;
+                   S.sigma_right_[0] = S.sigma_right_[n] = r.sigma_star_right;
+                 });
+    } else {
+      with_medium(S.materials_[mesh.material[0]], [&](const auto& m) { boundary_node(S, solver, m, true); });
+      with_medium(S.materials_[mesh.material[n - 1]], [&](const auto& m) { boundary_node(S, solver, m, false); });
+    }
+  }
+
+  // ---- Step 4: one Shu-Osher stage U = a U0 + b (U + dt L(U)) (4.19)-(4.21) ---------------------
+  static void update(LagrangianScheme& S, double dt, ShuOsherStage st) {
+    Mesh& mesh = S.mesh_;
+    const std::size_t n = mesh.cells();
+    const double a = st.a, b = st.b;
+    const bool log_update = S.options_.stress_update == StressUpdate::exact_log;
+    for (const Segment& seg : mesh.segments) {
+      const Material& mat = S.materials_[seg.material];
+      const bool strength = S.any_strength_ && mat.has_strength();
+      const double k43mu = (4.0 / 3.0) * mat.shear_modulus();
+      const double y0 = mat.yield_strength();
+      for (std::size_t i = seg.begin; i < seg.end; ++i) {
+        // (4.4)-(4.5): d(m u)/dt = sigma*_{i+1/2} - sigma*_{i-1/2}, d(m E)/dt = (sigma* u*)_{i+1/2} - (sigma* u*)_{i-1/2};
+        // each cell takes the stress on its own side of the contact.
+        const double sr = S.sigma_left_[i + 1], sl = S.sigma_right_[i];
+        const double ur = S.u_star_[i + 1], ul = S.u_star_[i];
+        const double dmom = sr - sl;
+        const double de = sr * ur - sl * ul;
+        mesh.momentum[i] = a * S.momentum0_[i] + b * (mesh.momentum[i] + dt * dmom);
+        mesh.energy[i] = a * S.energy0_[i] + b * (mesh.energy[i] + dt * de);
+        if (strength) {
+          // (4.15) rate form, or the exact-log form over the Euler sub-step dx -> dx + dt du.
+          const double du_dx = (ur - ul) / (mesh.x[i + 1] - mesh.x[i]);
+          const double ds = log_update ? k43mu * std::log1p(dt * du_dx) : k43mu * dt * du_dx;
+          // The radial return (3.40) after every stage.
+          mesh.s[i] = radial_return(a * S.s0_[i] + b * (mesh.s[i] + ds), y0);
+        }
+      }
+    }
+    // The boundary ledger, with the same weights.
+    const double bm = S.sigma_left_[n] - S.sigma_right_[0];
+    const double be = S.sigma_left_[n] * S.u_star_[n] - S.sigma_right_[0] * S.u_star_[0];
+    S.work_.momentum = a * S.work0_.momentum + b * (S.work_.momentum + dt * bm);
+    S.work_.energy = a * S.work0_.energy + b * (S.work_.energy + dt * be);
+    // (4.2): nodes move with u*, with the same weights.
+    for (std::size_t j = 0; j <= n; ++j) mesh.x[j] = a * S.x0_[j] + b * (mesh.x[j] + dt * S.u_star_[j]);
+  }
+};
+
+LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, Boundary left, Boundary right,
+                                   const Options& options)
+    : materials_(std::move(materials)), mesh_(std::move(mesh)), left_(left), right_(right), options_(options) {
+  const std::size_t n = mesh_.cells();
+  if (n == 0) throw InputError("layers", "the mesh has no cells");
+  if ((left_.kind == BoundaryKind::periodic) != (right_.kind == BoundaryKind::periodic))
+    throw InputError("boundaries", "periodic must be given on both sides or on neither");
+  periodic_ = left_.kind == BoundaryKind::periodic;
+  if (mesh_.segments.empty()) rebuild_segments(mesh_);
+  for (const Segment& seg : mesh_.segments) any_strength_ = any_strength_ || materials_.at(seg.material).has_strength();
+  x0_.resize(n + 1);
+  momentum0_.resize(n);
+  energy0_.resize(n);
+  s0_.resize(n);
+  rho_.resize(n);
+  u_.resize(n);
+  p_.resize(n);
+  face_left_.resize(n + 1);
+  face_right_.resize(n + 1);
+  u_star_.assign(n + 1, 0.0);
+  sigma_left_.assign(n + 1, 0.0);
+  sigma_right_.assign(n + 1, 0.0);
+}
+
+LagrangianScheme::LagrangianScheme(const Scene& scene, const Options& options)
+    : LagrangianScheme(scene.materials, build_mesh(scene), scene.left, scene.right, options) {}
+
+double LagrangianScheme::stable_dt(std::size_t step_index, double t) const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const Segment& seg : mesh_.segments) {
+    const Material& mat = materials_[seg.material];
+    with_medium(mat, [&](const auto& m) {
+      const double rho_max = m.eos.rho_max();
+      for (std::size_t i = seg.begin; i < seg.end; ++i) {
+        const double dx = mesh_.x[i + 1] - mesh_.x[i];
+        const double rho = mesh_.mass[i] / dx;
+        const double u = mesh_.momentum[i] / mesh_.mass[i];
+        const double e = mesh_.energy[i] / mesh_.mass[i] - 0.5 * u * u;
+        const State w{rho, u, pressure(m.eos, rho, e), mesh_.s[i]};
+        const double c2 = elastic_sound_speed2(m, w);
+        // NaN fails every comparison, so one test catches it too.
+        if (!(dx > 0.0) || !(rho < rho_max) || !(c2 > 0.0) || !std::isfinite(c2) || !std::isfinite(w.p) ||
+            !std::isfinite(u) || !std::isfinite(w.s)) {
+          throw PhysicsError("blow-up in cell " + std::to_string(i) + " (" + mat.name + ", x = " +
+                             fmt(0.5 * (mesh_.x[i] + mesh_.x[i + 1])) + ") at step " + std::to_string(step_index) +
+                             ", t = " + fmt(t) + ": dx = " + fmt(dx) + ", rho = " + fmt(rho) + ", u = " + fmt(u) +
+                             ", p = " + fmt(w.p) + ", s_xx = " + fmt(w.s) + ", c^2 = " + fmt(c2));
+        }
+        dt = std::min(dt, dx / std::sqrt(c2));
+      }
+    });
+  }
+  return options_.cfl * dt;
+}
+
+void LagrangianScheme::evaluate_nodes() {
+  with_riemann_solver(options_.riemann, [&](auto solver) {
+    with_reconstruction(options_, [&](auto recon) { Impl::evaluate(*this, solver, recon); });
+  });
+}
+
+void LagrangianScheme::step(double dt) {
+  std::copy(mesh_.x.begin(), mesh_.x.end(), x0_.begin());
+  std::copy(mesh_.momentum.begin(), mesh_.momentum.end(), momentum0_.begin());
+  std::copy(mesh_.energy.begin(), mesh_.energy.end(), energy0_.begin());
+  std::copy(mesh_.s.begin(), mesh_.s.end(), s0_.begin());
+  work0_ = work_;
+  const std::span<const ShuOsherStage> stages =
+      options_.time == TimeIntegrator::euler ? std::span<const ShuOsherStage>(kEuler) : std::span<const ShuOsherStage>(kSsprk3);
+  with_riemann_solver(options_.riemann, [&](auto solver) {
+    with_reconstruction(options_, [&](auto recon) {
+      for (const ShuOsherStage& st : stages) {
+        Impl::evaluate(*this, solver, recon);
+        Impl::update(*this, dt, st);
+      }
+    });
+  });
+}
+
+Totals LagrangianScheme::totals() const noexcept {
+  Totals t;
+  for (std::size_t i = 0; i < mesh_.cells(); ++i) {
+    t.mass += mesh_.mass[i];
+    t.momentum += mesh_.momentum[i];
+    t.energy += mesh_.energy[i];
+  }
+  return t;
+}
+
+State LagrangianScheme::cell_state(std::size_t i) const {
+  return with_medium(materials_[mesh_.material[i]], [&](const auto& m) {
+    const double rho = mesh_.mass[i] / mesh_.dx(i);
+    const double u = mesh_.momentum[i] / mesh_.mass[i];
+    const double e = mesh_.energy[i] / mesh_.mass[i] - 0.5 * u * u;
+    return State{rho, u, pressure(m.eos, rho, e), mesh_.s[i]};
+  });
+}
+
+double LagrangianScheme::cell_internal_energy(std::size_t i) const noexcept {
+  const double u = mesh_.momentum[i] / mesh_.mass[i];
+  return mesh_.energy[i] / mesh_.mass[i] - 0.5 * u * u;
+}
+
+}  // namespace ep1d::scheme

@@ -1,0 +1,157 @@
+// WENO3 variants and the characteristic eigensystem (scheme/reconstruction.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "ep1d/core/material.hpp"
+#include "ep1d/core/registry.hpp"
+#include "ep1d/scheme/reconstruction.hpp"
+#include "ep1d_test.hpp"
+
+namespace ep1d::scheme {
+namespace {
+
+template <WenoWeights W>
+void expect_exact_on_linear_data() {
+  // Both candidate polynomials are exact for linear data, so every convex combination is:
+  // the result is a + 1.5 b up to a few ulps of the data's magnitude.
+  for (double b : {-3.0, 0.0, 1e-3, 7.0}) {
+    const double a = 2.0;
+    EXPECT_NEAR(weno3<W>(a - b, a, a + b), a + 0.5 * b, 8 * test::kEps * (std::abs(a) + std::abs(b)));
+  }
+}
+
+TEST(Weno3, ExactForLinearData) {
+  expect_exact_on_linear_data<WenoWeights::js>();
+  expect_exact_on_linear_data<WenoWeights::z>();
+  expect_exact_on_linear_data<WenoWeights::liu>();
+}
+
+struct FaceErrors {
+  double max = 0.0, mean = 0.0;
+};
+
+template <WenoWeights W>
+FaceErrors face_errors(int n) {
+  // Cell averages of A sin(2 pi x) on a periodic [0, 1] mesh, A = 1e3 so that eps (1e-6, absolute)
+  // is negligible against the indicators; the face value at x_{i+1/2}.
+  constexpr double amp = 1e3;
+  const double h = 1.0 / n;
+  const auto avg = [&](int i) {
+    const double xl = i * h, xr = xl + h;
+    return amp * (std::cos(2 * std::numbers::pi * xl) - std::cos(2 * std::numbers::pi * xr)) / (2 * std::numbers::pi * h);
+  };
+  FaceErrors err;
+  for (int i = 0; i < n; ++i) {
+    const double d = std::abs(weno3<W>(avg((i + n - 1) % n), avg(i), avg((i + 1) % n)) -
+                              amp * std::sin(2 * std::numbers::pi * (i + 1) * h));
+    err.max = std::max(err.max, d);
+    err.mean += d / n;
+  }
+  return err;
+}
+
+template <WenoWeights W>
+void expect_orders(double min_mean_order) {
+  // WENO3 drops to second order at critical points (all three variants, in the max norm); the
+  // mean error is dominated by smooth monotone parts. Measured (80 -> 160 cells): max-norm 2.00
+  // for js, z and liu; mean 2.67 (js), 2.93 (z), 3.00 (liu).
+  const FaceErrors a = face_errors<W>(80), b = face_errors<W>(160);
+  EXPECT_GE(std::log2(a.max / b.max), 1.9) << name_of(W);
+  EXPECT_GE(std::log2(a.mean / b.mean), min_mean_order) << name_of(W);
+}
+
+TEST(Weno3, OrderOnSmoothData) {
+  expect_orders<WenoWeights::js>(2.5);
+  expect_orders<WenoWeights::z>(2.8);
+  expect_orders<WenoWeights::liu>(2.9);
+}
+
+template <WenoWeights W>
+void expect_no_new_extremum_at_a_step() {
+  // A step: the face value must stay within the data's range up to the weight the variant leaves
+  // on the stencil crossing the jump. eps is absolute (1e-6 for js and liu, as named in the
+  // registry), so this holds for jumps >> sqrt(eps): the liu variant (power 1) leaves a relative
+  // weight ~ eps / (8 jump^2), i.e. an overshoot <= 1e-7 jump for jump >= 1; js and z far less.
+  // (For jumps ~ 1e-3 in SI units the js/liu weights are no longer non-oscillatory: a property of
+  // the named eps, recorded here rather than hidden.)
+  for (double jump : {1.0, 1e3, 1e6}) {
+    const double left = weno3<W>(0.0, 0.0, jump);   // cell i at the foot of the step
+    const double right = weno3<W>(0.0, jump, jump); // cell i at the top
+    EXPECT_GE(left, -1e-7 * jump);
+    EXPECT_LE(left, 0.5 * jump);
+    EXPECT_LE(right, jump * (1 + 1e-7));
+    EXPECT_GE(right, 0.5 * jump);
+  }
+}
+
+TEST(Weno3, NoNewExtremumAtAStep) {
+  expect_no_new_extremum_at_a_step<WenoWeights::js>();
+  expect_no_new_extremum_at_a_step<WenoWeights::z>();
+  expect_no_new_extremum_at_a_step<WenoWeights::liu>();
+}
+
+// ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------
+
+template <LinearEos E>
+void check_eigensystem(const Medium<E>& m, const State& w, const std::string& what) {
+  const Mat4 j = jacobian(m, w);
+  const EigenSystem es = eigensystem(m, w);
+  // Scales: each column of J R is compared against |lambda| |r| + |J| |r|, so the tolerance is a
+  // small multiple of eps relative to the magnitudes that entered the products.
+  const Mat4 jr = j * es.right;
+  const Mat4 rl = es.right * es.lambda.asDiagonal();
+  for (int c = 0; c < 4; ++c) {
+    const double scale = (j.cwiseAbs() * es.right.col(c).cwiseAbs()).maxCoeff() +
+                         std::abs(es.lambda[c]) * es.right.col(c).cwiseAbs().maxCoeff();
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(jr(r, c), rl(r, c), 64 * test::kEps * scale) << what << " J R = R Lambda, entry " << r << c;
+  }
+  const Mat4 lr = es.left * es.right;
+  const Mat4 mag = es.left.cwiseAbs() * es.right.cwiseAbs();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(lr(r, c), r == c ? 1.0 : 0.0, 64 * test::kEps * mag(r, c)) << what << " L R = I, entry " << r << c;
+  // (3.4)-(3.5): the acoustic eigenvalues are u -+ c with the elastic c.
+  const double c = std::sqrt(elastic_sound_speed2(m, w));
+  EXPECT_NEAR(es.lambda[2], w.u - c, 8 * test::kEps * (std::abs(w.u) + c)) << what;
+  EXPECT_NEAR(es.lambda[3], w.u + c, 8 * test::kEps * (std::abs(w.u) + c)) << what;
+}
+
+TEST(Eigensystem, DiagonalisesTheJacobianForRandomMetalStates) {
+  std::mt19937_64 rng(20190112);
+  for (const char* name : {"copper", "aluminium", "tantalum"}) {
+    const Material& mat = builtin_material(name);
+    for (auto regime : {test::Regime::elastic, test::Regime::at_yield_compression, test::Regime::at_yield_tension})
+      for (int k = 0; k < 20; ++k) {
+        const State w = test::random_state(rng, mat, regime, 500.0);
+        with_medium(mat, [&](const auto& m) { check_eigensystem(m, w, std::string(name) + test::to_string(w)); });
+      }
+  }
+}
+
+TEST(Eigensystem, DiagonalisesTheJacobianForAFluidAndAGas) {
+  const Material water{"water", StiffenedGas{4.4, 6e8}, Hydrodynamic{}};
+  with_medium(water, [&](const auto& m) { check_eigensystem(m, State{1000.0, 30.0, 1e5, 0.0}, "water"); });
+  const Material air{"air", IdealGas{1.4}, Hydrodynamic{}};
+  with_medium(air, [&](const auto& m) { check_eigensystem(m, State{1.2, -300.0, 1e5, 0.0}, "air"); });
+}
+
+TEST(Eigensystem, JacobianRowFourIsTheCorrectedOne) {
+  // NOTES item 13: row 4 of (3.3) is (4 mu u / (3 rho), -4 mu / (3 rho), 0, u).
+  const Material& cu = builtin_material("copper");
+  const State w{9000.0, 12.0, 1e9, -3e7};
+  with_medium(cu, [&](const auto& m) {
+    const Mat4 j = jacobian(m, w);
+    const double k = 4.0 * m.mu / (3.0 * w.rho);
+    EXPECT_DOUBLE_EQ(j(3, 0), k * w.u);
+    EXPECT_DOUBLE_EQ(j(3, 1), -k);
+    EXPECT_EQ(j(3, 2), 0.0);
+    EXPECT_EQ(j(3, 3), w.u);
+  });
+}
+
+}  // namespace
+}  // namespace ep1d::scheme
