@@ -110,12 +110,43 @@ struct Tolerances {
   static constexpr int root_bits = std::numeric_limits<double>::digits - 2;  ///< toms748 on densities (4 ulp)
   static constexpr double sigma_rel = 2e-15;        ///< outer root in sigma*: |a - b| <= sigma_rel * scale (~9 ulp; toms748 cannot always split a 3-ulp bracket)
   static constexpr std::uintmax_t max_iter = 200;   ///< per toms748 call
-  static constexpr double quad_tol = 1e-14;         ///< Gauss-Kronrod relative tolerance (estimate |K15 - G7|)
-  static constexpr unsigned quad_depth = 10;        ///< bisection levels of the adaptive quadrature
+  /// On Boost's raw |K15 - G7| estimate, relative to the L1 norm. K15 is far more accurate than that
+  /// estimate on analytic integrands (QUADPACK's calibration (200 r)^1.5 gives ~3e-12 for r = 1e-10),
+  /// and the bound must stay above the integrand's round-off noise (~1e-12 of L1 near rho0, where
+  /// f(eta) ~ eta - 1 cancels), else the panels double to the limit on noise.
+  static constexpr double quad_tol = 1e-10;
+  static constexpr unsigned quad_max_panels = 64;   ///< panel doubling limit of the composite quadrature
   static constexpr double min_density_ratio = 1e-9; ///< tension end of a curve (vacuum for a gas)
 };
 
 using GaussKronrod = boost::math::quadrature::gauss_kronrod<double, 15>;
+
+/// Composite Gauss-Kronrod (15 points) on n = 1, 2, 4, ... equal panels until Boost's error estimate
+/// (|K15 - G7|, pessimistic: K15 itself is far more accurate on these analytic integrands) is below
+/// quad_tol times the L1 norm of the integrand. The L1 criterion (not Boost's |integral|-relative one)
+/// matters: an energy integrand that changes sign has an integral near 0, and a relative criterion
+/// would then bisect to max depth on round-off. Allocation-free.
+template <class F>
+[[nodiscard]] double integrate(F&& f, double a, double b) {
+  double sum = 0.0, prev_err = std::numeric_limits<double>::infinity();
+  for (unsigned n = 1;; n *= 2) {
+    double err = 0.0, l1 = 0.0;
+    sum = 0.0;
+    const double h = (b - a) / n;
+    for (unsigned i = 0; i < n; ++i) {
+      double e = 0.0, L = 0.0;
+      const double lo = a + i * h, hi = i + 1 == n ? b : a + (i + 1) * h;
+      sum += GaussKronrod::integrate(f, lo, hi, 0, 0.0, &e, &L);
+      err += e;
+      l1 += L;
+    }
+    if (!(err > Tolerances::quad_tol * l1) || n >= Tolerances::quad_max_panels) return sum;
+    // Halving the panels shrinks the estimate of an analytic integrand by ~2^-20; if it does not even
+    // halve, the estimate is round-off noise (e.g. a tiny fan, where eta - 1 cancels): stop.
+    if (err > 0.5 * prev_err) return sum;
+    prev_err = err;
+  }
+}
 
 /// toms748 on [a, b] with f(a), f(b) of opposite signs; throws PhysicsError (with `what`) on
 /// non-convergence. Returns the midpoint of the final bracket.
@@ -185,7 +216,7 @@ struct Fan {
       const LinearInE l = m.eos.linear(q);
       return std::exp(-phi(t, q)) * (l.A - deviator(t)) / q;
     };
-    const double I = GaussKronrod::integrate(g, 0.0, y, Tolerances::quad_depth, Tolerances::quad_tol);
+    const double I = integrate(g, 0.0, y);
     return std::exp(phi(y, a.rho * std::exp(y))) * (a.e + I);
   }
   [[nodiscard]] double c2_at(double y, double e) const noexcept {
@@ -195,7 +226,7 @@ struct Fan {
   [[nodiscard]] double velocity(double y) const {
     if (y == 0.0) return a.u;
     const auto c = [&](double t) { return std::sqrt(c2_at(t, energy(t))); };  // NaN if c^2 < 0: caught by callers
-    return a.u + sign * GaussKronrod::integrate(c, 0.0, y, Tolerances::quad_depth, Tolerances::quad_tol);
+    return a.u + sign * integrate(c, 0.0, y);
   }
   /// The full state at density rho (u by the nested quadrature only if `with_u`).
   [[nodiscard]] ThermoState state(double rho, bool with_u = true) const {
@@ -229,7 +260,7 @@ class SideCurve {
       const bool yt = at_yield(m_, k_.s) && k_.s >= 0.0;
       rho_c_ = yc ? k_.rho : elastic_density_at(-sy, k_.s, k_.rho, m_.mu);
       rho_t_ = yt ? k_.rho : elastic_density_at(sy, k_.s, k_.rho, m_.mu);
-      if (rho_c_ > k_.rho) {
+      if (rho_c_ > k_.rho && rho_c_ < m_.eos.rho_max()) {
         const Jump pre = hugoniot(m_, k_, rho_c_, -sy, sign_);
         yc_ = pre.b;
         m_pre_ = pre.mass_flux;
@@ -260,6 +291,8 @@ class SideCurve {
       }
     }
     rho_max_ = std::fmin(rho_max_, rho_h);
+    // A compression yield density at or beyond the compression limit is never reached (e.g. Y0 -> inf).
+    if (rho_c_ >= rho_max_) rho_c_ = std::numeric_limits<double>::infinity();
   }
 
   [[nodiscard]] const ThermoState& ahead() const noexcept { return k_; }

@@ -1,0 +1,210 @@
+// Internal consistency of the exact solver on seeded random problems over several metals:
+// Rankine-Hugoniot residuals across every shock, continuity of u and sigma at the contact, mirror
+// symmetry, Galilean invariance, the fan relations against an independent adaptive Runge-Kutta
+// integration (boost::numeric::odeint, Dormand-Prince 5(4)), and sample() against the wave list.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <random>
+
+#include "ep1d/core/material.hpp"
+#include "ep1d/exact/exact.hpp"
+#include "ep1d/riemann/riemann.hpp"
+#include "ep1d_test.hpp"
+
+namespace ep1d {
+namespace {
+
+using exact::ExactSolution;
+using exact::Wave;
+using exact::WaveKind;
+
+/// Seeded random problems over copper, aluminium, tantalum and steel-304, all yield regimes.
+std::vector<test::Problem> problems(std::uint64_t seed, std::size_t n) {
+  std::mt19937_64 rng(seed);
+  static const char* names[] = {"copper", "aluminium", "tantalum", "steel-304"};
+  const test::Regime regimes[] = {test::Regime::elastic, test::Regime::at_yield_compression,
+                                  test::Regime::at_yield_tension};
+  std::vector<test::Problem> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Material* ml = &builtin_material(names[i % 4]);
+    const Material* mr = &builtin_material(names[(i / 4) % 4]);
+    const State l = test::random_state(rng, *ml, regimes[(i / 16) % 3], 300.0);
+    const State r = test::random_state(rng, *mr, regimes[(i / 48) % 3], 300.0);
+    out.push_back({l, r, ml, mr});
+  }
+  return out;
+}
+
+double energy_density(const ThermoState& w) { return w.rho * (w.e + 0.5 * w.u * w.u); }
+
+/// Rankine-Hugoniot residuals (mass, momentum, energy) of a jump, each relative to the size of its flux.
+std::array<double, 3> rh_residuals(const Wave& w) {
+  const ThermoState& a = w.ahead;
+  const ThermoState& b = w.behind;
+  const double lam = w.speed();
+  const double ma = a.rho * (a.u - lam), mb = b.rho * (b.u - lam);
+  const double mom_a = ma * a.u - a.sigma(), mom_b = mb * b.u - b.sigma();
+  const double en_a = energy_density(a) * (a.u - lam) - a.sigma() * a.u;
+  const double en_b = energy_density(b) * (b.u - lam) - b.sigma() * b.u;
+  const double sm = std::abs(ma) + std::abs(mb);
+  const double smom = std::abs(ma * a.u) + std::abs(a.sigma()) + std::abs(mb * b.u) + std::abs(b.sigma());
+  const double sen = std::abs(energy_density(a) * (a.u - lam)) + std::abs(a.sigma() * a.u) +
+                     std::abs(energy_density(b) * (b.u - lam)) + std::abs(b.sigma() * b.u);
+  return {std::abs(ma - mb) / sm, std::abs(mom_a - mom_b) / smom, std::abs(en_a - en_b) / sen};
+}
+
+bool is_jump(WaveKind k) { return !exact::is_fan(k) && k != WaveKind::contact && k != WaveKind::boundary; }
+
+State mirror(const State& w) { return {w.rho, -w.u, w.p, w.s}; }
+
+TEST(ExactConsistency, RandomProblems) {
+  // 432 problems (16 material pairings x 9 regime pairs x 3, +-300 m/s, p in -0.5..1.5 GPa), each
+  // solved three times (as is, mirrored, shifted).
+  // Bounds: RH residuals 1e-12 relative (the closed-form Hugoniot is exact up to ~10 roundings of
+  // flux-sized terms; measured <= ~1e-15); contact: u_L - u_R after the root 1e-11 of the velocity scale
+  // (measured up to 1.8e-12: the outer root stops at ~9 ulp of sigma*, the inner ones at 4 ulp of rho,
+  // and each fan velocity carries the quadrature's ~1e-13); sigma on each side vs sigma* 1e-12 of the
+  // stress scale (the inner root leaves |delta rho| <= 4 ulp, i.e. |delta sigma| ~ rho c^2 4 eps ~ 1e-4 Pa;
+  // measured <= 3e-14); symmetry / invariance 1e-11 (two independent solves with those tolerances).
+  const auto ps = problems(20260101, 432);
+  int n_shocks = 0, n_fans = 0, n_plastic = 0, n_overdriven = 0;
+  for (const auto& pb : ps) {
+    SCOPED_TRACE(pb.describe());
+    const ExactSolution x = exact::solve_exact(pb.left, pb.right, *pb.left_material, *pb.right_material);
+    const double u_scale = std::abs(pb.left.u - pb.right.u) + 1.0;
+    const double s_scale = std::fmax(std::abs(pb.left.sigma()), std::abs(pb.right.sigma())) + std::abs(x.sigma_star);
+    // contact: u and sigma continuous
+    EXPECT_LE(x.contact_residual / u_scale, 1e-11);
+    EXPECT_LE(std::abs(x.left_star.sigma() - x.sigma_star) / s_scale, 1e-12);
+    EXPECT_LE(std::abs(x.right_star.sigma() - x.sigma_star) / s_scale, 1e-12);
+    std::size_t iw = 0;
+    for (const Wave& w : x.waves()) {
+      const bool left = iw++ < x.left_waves().size();
+      if (is_jump(w.kind)) {
+        ++n_shocks;
+        const auto res = rh_residuals(w);
+        EXPECT_LE(res[0], 1e-12) << "mass, " << name_of(w.kind);
+        EXPECT_LE(res[1], 1e-12) << "momentum, " << name_of(w.kind);
+        EXPECT_LE(res[2], 1e-12) << "energy, " << name_of(w.kind);
+      }
+      if (exact::is_fan(w.kind)) {
+        ++n_fans;
+        // the head leads: further from the contact than the tail
+        if (left) EXPECT_LE(w.head, w.tail + 1e-9 * std::abs(w.head)) << "fan ordering";
+        else EXPECT_GE(w.head, w.tail - 1e-9 * std::abs(w.head)) << "fan ordering";
+      }
+      n_plastic += w.kind == WaveKind::plastic_shock || w.kind == WaveKind::plastic_rarefaction;
+      n_overdriven += w.kind == WaveKind::overdriven_shock;
+    }
+    // mirror symmetry: (L | R) -> (mirror R | mirror L)
+    const ExactSolution m = exact::solve_exact(mirror(pb.right), mirror(pb.left), *pb.right_material, *pb.left_material);
+    EXPECT_LE(std::abs(m.u_star + x.u_star) / u_scale, 1e-11);
+    EXPECT_LE(std::abs(m.sigma_star - x.sigma_star) / s_scale, 1e-11);
+    // Galilean invariance: shift every velocity by U
+    const double U = 137.0;
+    State l2 = pb.left, r2 = pb.right;
+    l2.u += U;
+    r2.u += U;
+    const ExactSolution g = exact::solve_exact(l2, r2, *pb.left_material, *pb.right_material);
+    EXPECT_LE(std::abs(g.u_star - x.u_star - U) / (u_scale + U), 1e-11);
+    EXPECT_LE(std::abs(g.sigma_star - x.sigma_star) / s_scale, 1e-11);
+    ASSERT_EQ(g.waves().size(), x.waves().size());
+    for (std::size_t i = 0; i < x.waves().size(); ++i) {
+      EXPECT_EQ(g.waves()[i].kind, x.waves()[i].kind);
+      EXPECT_NEAR(g.waves()[i].head - U, x.waves()[i].head, 1e-9 * (std::abs(x.waves()[i].head) + U));
+    }
+  }
+  std::printf("random problems: %d jumps, %d fans, %d plastic waves, %d overdriven\n", n_shocks, n_fans, n_plastic,
+              n_overdriven);
+  EXPECT_GT(n_shocks, 300);
+  EXPECT_GT(n_fans, 300);
+  EXPECT_GT(n_plastic, 200);
+}
+
+/// Independent integration of a fan: d(e, u)/drho = ((p - s)/rho^2, sign c/rho) with s by (3.26) (elastic)
+/// or constant (plastic), adaptive Dormand-Prince from the head state to the tail density.
+std::array<double, 2> integrate_fan(const Material& mat, const Wave& w, double sign) {
+  return with_medium(mat, [&](const auto& m) {
+    const bool plastic = w.kind == WaveKind::plastic_rarefaction;
+    const ThermoState a = w.ahead;
+    using Vec = std::array<double, 2>;
+    auto rhs = [&](const Vec& y, Vec& dy, double rho) {
+      const double s = plastic ? (a.s > 0 ? m.s_yield() : -m.s_yield()) : a.s - (4.0 / 3.0) * m.mu * std::log(rho / a.rho);
+      const double p = pressure(m.eos, rho, y[0]);
+      const State st{rho, y[1], p, s};
+      const double c2 = plastic ? plastic_sound_speed2(m, st) : elastic_sound_speed2(m, st);
+      dy[0] = (p - s) / (rho * rho);
+      dy[1] = sign * std::sqrt(c2) / rho;
+    };
+    Vec y{a.e, a.u};
+    using namespace boost::numeric::odeint;
+    integrate_adaptive(make_controlled(1e-14, 1e-14, runge_kutta_dopri5<Vec>()), rhs, y, a.rho, w.behind.rho,
+                       (w.behind.rho - a.rho) / 50.0);
+    return y;
+  });
+}
+
+TEST(ExactConsistency, FansAgreeWithIndependentIntegrationAndSampling) {
+  // The fan end states (e, u) against odeint (tolerance 1e-14 per step; the comparison bound 1e-10 of
+  // the velocity scale / of e-scale allows for the ODE integrator's accumulated error over ~50-500 steps).
+  // sample(xi): inside a fan the state satisfies u -+ c = xi; at jumps it returns the wave-list states.
+  const auto ps = problems(777, 144);
+  int checked = 0;
+  for (const auto& pb : ps) {
+    SCOPED_TRACE(pb.describe());
+    const ExactSolution x = exact::solve_exact(pb.left, pb.right, *pb.left_material, *pb.right_material);
+    const std::size_t nl = x.left_waves().size();
+    std::size_t i = 0;
+    for (const Wave& w : x.waves()) {
+      const bool left = i++ < nl;
+      const Material& mat = left ? *pb.left_material : *pb.right_material;
+      const double sign = left ? -1.0 : 1.0;
+      if (exact::is_fan(w.kind)) {
+        const auto y = integrate_fan(mat, w, sign);
+        const double e_scale = std::abs(w.ahead.e) + std::abs(w.behind.e) + std::abs(w.ahead.p / w.ahead.rho) + 1.0;
+        EXPECT_LE(std::abs(y[0] - w.behind.e) / e_scale, 1e-10) << "fan energy";
+        EXPECT_LE(std::abs(y[1] - w.behind.u) / (std::abs(w.ahead.u - w.behind.u) + 1.0), 1e-10) << "fan velocity";
+        // inside the fan
+        const double xi = 0.5 * (w.head + w.tail);
+        const ThermoState s = x.sample(xi);
+        with_medium(mat, [&](const auto& m) {
+          const bool plastic = w.kind == WaveKind::plastic_rarefaction;
+          const double c = std::sqrt(exact::sound_speed2(m, s.rho, s.e, s.s, plastic));
+          EXPECT_LE(std::abs(s.u + sign * c - xi) / (std::abs(xi) + 1.0), 1e-10) << "characteristic in the fan";
+        });
+        EXPECT_LT(std::fmin(w.behind.rho, w.ahead.rho), s.rho);
+        EXPECT_LT(s.rho, std::fmax(w.behind.rho, w.ahead.rho));
+        ++checked;
+      } else if (is_jump(w.kind)) {
+        const double eps = 1e-9 * (std::abs(w.head) + 1.0);
+        const ThermoState outside = x.sample(left ? w.head - eps : w.head + eps);
+        const ThermoState inside = x.sample(left ? w.head + eps : w.head - eps);
+        EXPECT_EQ(outside.rho, w.ahead.rho);
+        EXPECT_EQ(inside.rho, w.behind.rho);
+      }
+    }
+    EXPECT_EQ(x.sample(-1e5).rho, pb.left.rho);
+    EXPECT_EQ(x.sample(1e5).rho, pb.right.rho);
+    EXPECT_EQ(x.sample(x.u_star - 1e-9).rho, x.left_star.rho);
+    EXPECT_EQ(x.sample(x.u_star + 1e-9).rho, x.right_star.rho);
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ExactConsistency, AdapterMatchesSolution) {
+  const auto ps = problems(99, 16);
+  for (const auto& pb : ps) {
+    const ExactSolution x = exact::solve_exact(pb.left, pb.right, *pb.left_material, *pb.right_material);
+    const RiemannResult r = solve_riemann(RiemannSolverKind::exact, WaveSpeeds::paper, pb.left, pb.right,
+                                          *pb.left_material, *pb.right_material);
+    EXPECT_EQ(r.u_star, x.u_star);
+    EXPECT_EQ(r.sigma_star, x.sigma_star);
+    EXPECT_EQ(r.sigma_star_right, x.sigma_star);
+  }
+}
+
+}  // namespace
+}  // namespace ep1d
