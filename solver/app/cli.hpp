@@ -54,5 +54,8 @@ int cmd_riemann(std::span<const std::string> args);
 int cmd_list(std::span<const std::string> args);
 int cmd_run(std::span<const std::string> args);
 int cmd_report(std::span<const std::string> args);
+int cmd_golden(std::span<const std::string> args);
+int cmd_converge(std::span<const std::string> args);
+int cmd_exact(std::span<const std::string> args);
 
 }  // namespace ep1d::cli

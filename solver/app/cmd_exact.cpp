@@ -1,0 +1,77 @@
+// ep1d exact — the exact solution of a Riemann-type scene on the scene's own Lagrangian mesh at
+// t_end, in the format of `ep1d run` (harness/reference.hpp: exact_on_mesh).
+//   ep1d exact SCENE.json [--cells N] [--set PATH=VALUE]... [--out FILE]
+#include <array>
+#include <iostream>
+
+#include "cli.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/harness/reference.hpp"
+#include "ep1d/io/model_json.hpp"
+#include "ep1d/io/provenance.hpp"
+#include "ep1d/io/scene_json.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 3> kSpecs{{
+    {"cells", true, false, "total cell count N (every layer scaled in proportion to its length)"},
+    {"set", true, true, "PATH=VALUE override by JSON path"},
+    {"out", true, false, "output file (written atomically); default stdout"},
+}};
+
+}  // namespace
+
+int cmd_exact(std::span<const std::string> argv) {
+  const Args args(argv, kSpecs, 1);
+  if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d exact SCENE.json)");
+  const std::string file = args.positional()[0];
+  io::Json doc = io::read_json_file(file);
+  for (const auto& set : args.values("set")) io::apply_set(doc, set);
+  scheme::Scene scene;
+  try {
+    scene = io::parse_scene(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.path(), file + ": " + e.what());
+  }
+  if (const auto cells = args.value("cells")) {
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(*cells, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != cells->size() || v < 1) throw InputError("--cells", "expected a positive integer, got \"" + *cells + "\"");
+    scheme::scale_cells(scene, static_cast<std::size_t>(v));
+  }
+  harness::ExactReference ref;
+  try {
+    ref = harness::exact_reference(scene);
+  } catch (const InputError& e) {
+    throw InputError(e.path(), file + ": " + e.what());
+  }
+  const harness::ExactOnMesh ex = harness::exact_on_mesh(ref, scene, scene.t_end);
+  io::OrderedJson out;
+  out["scene"] = scene.name;
+  out["solver"] = "exact";
+  out["reference"] = ref.event;
+  out["t"] = scene.t_end;
+  io::OrderedJson cells;
+  cells["x"] = ex.cells.x;
+  cells["dx"] = ex.cells.dx;
+  for (const auto& f : harness::kFields) cells[std::string(f.name)] = ex.cells[f.value];
+  cells["e"] = ex.e;
+  cells["material"] = ex.cells.material;
+  out["cells"] = cells;
+  out["nodes"] = {{"x", ex.node_x}, {"u", ex.node_u}};
+  out["provenance"] = io::to_json(io::provenance());
+  const std::string text = out.dump() + "\n";
+  if (const auto o = args.value("out"))
+    io::write_file_atomic(*o, text);
+  else
+    std::cout << text;
+  return kExitOk;
+}
+
+}  // namespace ep1d::cli

@@ -1,0 +1,166 @@
+// ep1d golden — check outputs against the approved goldens, approve new ones, list their state.
+//   ep1d golden check   [--golden-dir DIR] [--scenes-dir DIR] [ID|SCENE...]   exit 0 only if all match
+//   ep1d golden approve ID|SCENE... --reason "..." [--golden-dir DIR] [--scenes-dir DIR]
+//   ep1d golden list    [--golden-dir DIR] [--scenes-dir DIR]
+// `approve` is the only writer of golden/ (harness/golden.hpp); it logs every golden it writes.
+#include <algorithm>
+#include <array>
+#include <sstream>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/harness/golden.hpp"
+#include "ep1d/harness/golden_diff.hpp"
+#include "ep1d/io/provenance.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 5> kSpecs{{
+    {"variants", true, false, "check/approve: only these variants (comma-separated names)"},
+    {"golden-dir", true, false, "folder of the goldens (default: golden)"},
+    {"scenes-dir", true, false, "folder of the scene files (default: verification/scenes)"},
+    {"reason", true, false, "approve: why these goldens change (required)"},
+    {"max-violations", true, false, "check: violations printed per golden (default 10)"},
+}};
+
+constexpr std::size_t kMaxPrinted = 10;
+
+struct Dirs {
+  std::string golden, scenes;
+  std::vector<std::string> variants;  ///< empty: all
+};
+
+std::vector<harness::GoldenEntry> select(const Dirs& d, std::span<const std::string> selection) {
+  auto entries = harness::golden_entries(d.scenes, selection);
+  if (d.variants.empty()) return entries;
+  for (const auto& v : d.variants) {
+    bool known = false;
+    for (const auto& gv : harness::golden_variants()) known = known || gv.name == v;
+    if (!known) throw InputError("--variants", "unknown golden variant \"" + v + "\"");
+  }
+  std::erase_if(entries, [&](const harness::GoldenEntry& e) {
+    return std::find(d.variants.begin(), d.variants.end(), e.variant->name) == d.variants.end();
+  });
+  return entries;
+}
+
+harness::Tolerances read_tolerances(const std::string& golden_dir) {
+  const std::string file = (std::filesystem::path(golden_dir) / "tolerances.json").string();
+  try {
+    return harness::parse_tolerances(io::read_json_file(file), "");
+  } catch (const InputError& e) {
+    throw InputError(e.path(), file + ": " + e.what());
+  }
+}
+
+int check(const Dirs& d, std::span<const std::string> selection, std::size_t max_printed) {
+  const harness::Tolerances tol = read_tolerances(d.golden);
+  const auto entries = select(d, selection);
+  std::size_t failed = 0;
+  for (const auto& e : entries) {
+    const std::string path = harness::golden_path(d.golden, e);
+    if (!std::filesystem::exists(path)) {
+      ++failed;
+      std::cout << "FAIL " << e.id << ": missing golden " << path << " (approve it with ep1d golden approve)\n";
+      continue;
+    }
+    const io::Json golden = io::read_json_file(path);
+    const io::Json scene_doc = io::read_json_file(e.scene_file);
+    const std::string digest = harness::json_digest(scene_doc);
+    const bool stale = !golden.contains("golden") || golden["golden"].value("scene_digest", "") != digest;
+    const io::Json actual = harness::produce_golden(e, "");
+    const auto violations = harness::diff(actual, golden, tol, e.id);
+    if (violations.empty() && !stale) {
+      std::cout << "ok   " << e.id << "\n";
+      continue;
+    }
+    ++failed;
+    std::cout << "FAIL " << e.id << ": " << violations.size() << " violation(s)"
+              << (stale ? "; the scene changed since approval (stale golden)" : "") << "\n";
+    for (std::size_t i = 0; i < violations.size() && i < max_printed; ++i)
+      std::cout << "     " << violations[i].describe() << "\n";
+    if (violations.size() > max_printed) std::cout << "     ... " << violations.size() - max_printed << " more\n";
+  }
+  std::cout << entries.size() - failed << " passed, " << failed << " failed\n";
+  return failed ? kExitCheckFailed : kExitOk;
+}
+
+int approve(const Dirs& d, std::span<const std::string> selection, const std::string& reason) {
+  if (selection.empty()) throw InputError("ID", "name the goldens (ids or scenes) to approve");
+  if (reason.find_first_not_of(" \t") == std::string::npos) throw InputError("--reason", "say why the goldens change");
+  const auto entries = select(d, selection);
+  namespace fs = std::filesystem;
+  const fs::path log = fs::path(d.golden) / "approvals.jsonl";
+  for (const auto& e : entries) {
+    std::cerr << "ep1d golden approve: running " << e.id << "\n";
+    const io::Json doc = harness::produce_golden(e, reason);
+    const std::string path = harness::golden_path(d.golden, e);
+    fs::create_directories(fs::path(path).parent_path());
+    io::write_file_atomic(path, doc.dump(1) + "\n");
+    std::ofstream out(log, std::ios::app);
+    out << io::Json{{"at", doc["golden"]["approved_at"]},
+                    {"id", e.id},
+                    {"reason", reason},
+                    {"git_sha", io::provenance().git_sha},
+                    {"scene_digest", doc["golden"]["scene_digest"]}}
+               .dump()
+        << "\n";
+    if (!out) throw InputError("--golden-dir", log.string() + ": cannot append to the approvals log");
+    std::cout << "approved " << e.id << " -> " << path << "\n";
+  }
+  return kExitOk;
+}
+
+int list(const Dirs& d) {
+  const auto entries = harness::golden_entries(d.scenes, {});
+  std::size_t stale = 0, missing = 0;
+  for (const auto& e : entries) {
+    const std::string path = harness::golden_path(d.golden, e);
+    if (!std::filesystem::exists(path)) {
+      ++missing;
+      std::cout << "missing " << e.id << "\n";
+      continue;
+    }
+    const io::Json golden = io::read_json_file(path);
+    const auto& g = golden.contains("golden") ? golden["golden"] : io::Json::object();
+    const bool is_stale = g.value("scene_digest", "") != harness::json_digest(io::read_json_file(e.scene_file));
+    stale += is_stale;
+    std::cout << (is_stale ? "stale   " : "ok      ") << e.id << "  (approved " << g.value("approved_at", "?") << ": "
+              << g.value("reason", "?") << ")\n";
+  }
+  std::cout << entries.size() << " goldens: " << stale << " stale, " << missing << " missing\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int cmd_golden(std::span<const std::string> argv) {
+  if (argv.empty()) throw InputError("", "expected a subcommand: check, approve or list");
+  const std::string sub = argv[0];
+  const Args args(argv.subspan(1), kSpecs, 1000);
+  Dirs d{args.value("golden-dir").value_or("golden"), args.value("scenes-dir").value_or("verification/scenes"), {}};
+  if (const auto v = args.value("variants")) {
+    std::stringstream ss(*v);
+    for (std::string item; std::getline(ss, item, ',');) d.variants.push_back(item);
+  }
+  std::size_t max_printed = kMaxPrinted;
+  if (const auto m = args.value("max-violations")) max_printed = static_cast<std::size_t>(std::stoul(*m));
+  struct Sub {
+    std::string_view name;
+    int (*run)(const Dirs&, const Args&, std::size_t);
+  };
+  static constexpr std::array<Sub, 3> kSubs{{
+      {"check", [](const Dirs& dd, const Args& a, std::size_t m) { return check(dd, a.positional(), m); }},
+      {"approve", [](const Dirs& dd, const Args& a, std::size_t) { return approve(dd, a.positional(), a.required("reason")); }},
+      {"list", [](const Dirs& dd, const Args&, std::size_t) { return list(dd); }},
+  }};
+  for (const auto& s : kSubs)
+    if (s.name == sub) return s.run(d, args, max_printed);
+  throw InputError(sub, "unknown golden subcommand; expected check, approve or list");
+}
+
+}  // namespace ep1d::cli

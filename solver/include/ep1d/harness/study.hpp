@@ -1,0 +1,76 @@
+// ep1d/harness/study.hpp — a convergence study of one scene: a ladder of resolutions against a
+// reference (exact, a fine mesh of the same scheme, or a stored output), error norms per field,
+// observed orders, the log-log fit and the GCI (harness/convergence.hpp).
+//
+// Normalisations (named):
+//   absolute  L1 = sum |e| dx, L2 = sqrt(sum e^2 dx), Linf = max |e| (volume-weighted, SI units);
+//             "relative" divides by the same norm of the reference.
+//   paper     Table 5.1 of the paper (NOTES section 2 item 9): L1 = mean over cells of |e| / scale,
+//             Linf = max |e| / scale, scale = rho0 for rho, max |ref| for the other fields.
+// The default is `paper` for a scene with smooth (non-constant) initial data, `absolute` otherwise.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "ep1d/core/registry.hpp"
+#include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/reference.hpp"
+#include "ep1d/io/json_reader.hpp"
+
+namespace ep1d::harness {
+
+enum class ReferenceKind { exact, fine_mesh, file };
+inline constexpr std::array<Choice<ReferenceKind>, 3> kReferenceKinds{{
+    {"exact", ReferenceKind::exact, "the exact Riemann solution sampled at the cell centres"},
+    {"fine-mesh", ReferenceKind::fine_mesh, "the same scheme on a fine mesh, projected in the mass coordinate"},
+    {"file", ReferenceKind::file, "a stored ep1d run output, projected in the mass coordinate"},
+}};
+constexpr std::span<const Choice<ReferenceKind>> choices(ReferenceKind) noexcept { return kReferenceKinds; }
+constexpr std::string_view choice_kind(ReferenceKind) noexcept { return "reference"; }
+
+enum class Normalisation { absolute, paper };
+inline constexpr std::array<Choice<Normalisation>, 2> kNormalisations{{
+    {"absolute", Normalisation::absolute, "volume-weighted sums, SI units (plus relative norms)"},
+    {"paper", Normalisation::paper, "Table 5.1: cell means; rho / rho0, other fields / max |ref|"},
+}};
+constexpr std::span<const Choice<Normalisation>> choices(Normalisation) noexcept { return kNormalisations; }
+constexpr std::string_view choice_kind(Normalisation) noexcept { return "normalisation"; }
+
+struct StudySpec {
+  std::string scene_file;
+  std::vector<std::string> sets;      ///< --set overrides applied to the scene
+  std::vector<std::size_t> cells;     ///< coarse to fine
+  ReferenceKind reference = ReferenceKind::exact;
+  std::size_t reference_cells = 0;    ///< fine-mesh
+  std::string reference_file;         ///< file
+  std::optional<Normalisation> normalisation;  ///< empty: the scene's default (see above)
+  unsigned threads = 2;               ///< independent runs in parallel
+};
+
+struct FieldErrors {
+  std::vector<Norms> norms;      ///< per level, in the chosen normalisation
+  std::vector<Norms> relative;   ///< absolute normalisation only: norms / reference norms
+};
+
+struct StudyResult {
+  std::string scene;
+  io::OrderedJson options;      ///< the resolved scheme options (of the first level)
+  std::vector<std::size_t> cells;
+  std::vector<double> h;        ///< mean cell size per level (domain length / N)
+  ReferenceKind reference;
+  std::string reference_detail; ///< what the reference was (event, N, file)
+  Normalisation normalisation;
+  std::array<FieldErrors, kFields.size()> fields;
+  std::vector<double> wall_s;   ///< per level
+  std::vector<double> ns_per_cell_step;
+};
+
+[[nodiscard]] StudyResult run_study(const StudySpec& spec);
+[[nodiscard]] io::OrderedJson to_json(const StudyResult& r);
+/// The study as a Markdown table (fields x levels: L1, order, Linf, order).
+[[nodiscard]] std::string to_markdown(const StudyResult& r);
+
+}  // namespace ep1d::harness

@@ -1,0 +1,126 @@
+#include "ep1d/harness/golden.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/io/provenance.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d/scheme/run.hpp"
+
+namespace ep1d::harness {
+namespace {
+
+constexpr std::array<std::string_view, 1> kMhllcep{"scheme.riemann=mhllcep"};
+constexpr std::array<std::string_view, 1> kHllce{"scheme.riemann=hllce"};
+constexpr std::array<std::string_view, 3> kMhllcepFirst{"scheme.riemann=mhllcep", "scheme.reconstruction=first-order",
+                                                        "scheme.time=euler"};
+constexpr std::array<std::string_view, 3> kHllceFirst{"scheme.riemann=hllce", "scheme.reconstruction=first-order",
+                                                      "scheme.time=euler"};
+constexpr std::array<std::string_view, 0> kNone{};
+// Wilkins to 5 us needs a fine-mesh reference (NOTES section 5: exact only until ~0.8 us); the
+// paper used N = 4000, the issue asks for 8000 or more.
+constexpr std::array<std::string_view, 1> kReferenceScenes{"wilkins"};
+
+constexpr std::array<GoldenVariant, 5> kVariants{{
+    {"mhllcep", kMhllcep, false, 0, {}, "the scene's scheme with MHLLCEP"},
+    {"hllce", kHllce, false, 0, {}, "the scene's scheme with HLLCE"},
+    {"mhllcep-first-order", kMhllcepFirst, true, 0, {}, "first order (Godunov + forward Euler) with MHLLCEP"},
+    {"hllce-first-order", kHllceFirst, true, 0, {}, "first order (Godunov + forward Euler) with HLLCE"},
+    {"reference", kNone, false, 8000, kReferenceScenes, "fine-mesh reference (N = 8000), the scene's scheme"},
+}};
+
+bool piecewise_constant(const scheme::Scene& s) {
+  return std::all_of(s.layers.begin(), s.layers.end(), [](const scheme::Layer& l) { return l.initial.is_constant(); });
+}
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream os;
+  os << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return os.str();
+}
+
+}  // namespace
+
+std::span<const GoldenVariant> golden_variants() { return kVariants; }
+
+std::string json_digest(const io::Json& j) {
+  const std::string text = j.dump();
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << h;
+  return os.str();
+}
+
+std::string golden_path(const std::string& golden_dir, const GoldenEntry& e) {
+  return (std::filesystem::path(golden_dir) / e.scene / (std::string(e.variant->name) + ".json")).string();
+}
+
+std::vector<GoldenEntry> golden_entries(const std::string& scenes_dir, std::span<const std::string> selection) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(scenes_dir)) throw InputError("--scenes-dir", scenes_dir + ": not a folder");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(scenes_dir))
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<GoldenEntry> all;
+  for (const auto& f : files) {
+    const std::string scene = f.stem().string();
+    const scheme::Scene parsed = io::parse_scene(io::read_json_file(f.string()));
+    for (const auto& v : kVariants) {
+      if (v.shock_scenes_only && !piecewise_constant(parsed)) continue;
+      if (!v.scenes.empty() && std::find(v.scenes.begin(), v.scenes.end(), scene) == v.scenes.end()) continue;
+      all.push_back({scene + "/" + std::string(v.name), scene, f.string(), &v});
+    }
+  }
+  if (selection.empty()) return all;
+  std::vector<GoldenEntry> out;
+  for (const auto& sel : selection) {
+    bool found = false;
+    for (const auto& e : all) {
+      if (e.id == sel || e.scene == sel) {
+        out.push_back(e);
+        found = true;
+      }
+    }
+    if (!found) throw InputError(sel, "no golden id or scene of that name in " + scenes_dir);
+  }
+  return out;
+}
+
+io::Json produce_golden(const GoldenEntry& entry, const std::string& reason) {
+  io::Json doc = io::read_json_file(entry.scene_file);
+  const std::string digest = json_digest(doc);
+  for (const auto& set : entry.variant->sets) io::apply_set(doc, set);
+  scheme::Scene scene = io::parse_scene(doc);
+  if (entry.variant->cells) scheme::scale_cells(scene, entry.variant->cells);
+  const scheme::RunResult result = scheme::run(scene);
+  io::Json out = io::Json::parse(io::run_to_json(result).dump());
+  io::Json sets = io::Json::array();
+  for (const auto& s : entry.variant->sets) sets.push_back(std::string(s));
+  out["golden"] = {{"id", entry.id},
+                   {"scene_file", std::filesystem::path(entry.scene_file).filename().string()},
+                   {"scene_digest", digest},
+                   {"variant", std::string(entry.variant->summary)},
+                   {"set", sets},
+                   {"cells", result.mesh.cells()},
+                   {"approved_at", utc_now()},
+                   {"reason", reason}};
+  out["provenance"] = io::Json::parse(io::to_json(io::provenance()).dump());
+  return out;
+}
+
+}  // namespace ep1d::harness

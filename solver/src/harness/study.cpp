@@ -1,0 +1,253 @@
+#include "ep1d/harness/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <thread>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/io/model_json.hpp"
+#include "ep1d/io/scene_json.hpp"
+
+namespace ep1d::harness {
+namespace {
+
+scheme::Scene load_scene(const StudySpec& spec) {
+  io::Json doc = io::read_json_file(spec.scene_file);
+  for (const auto& s : spec.sets) io::apply_set(doc, s);
+  try {
+    return io::parse_scene(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.path(), spec.scene_file + ": " + e.what());
+  }
+}
+
+/// Runs the jobs on up to `threads` threads (each job is an independent scheme run); the first
+/// exception is rethrown after all threads joined.
+template <class Job>
+void run_parallel(std::vector<Job>& jobs, unsigned threads) {
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::size_t next = 0;
+  std::mutex m;
+  const auto worker = [&] {
+    for (;;) {
+      std::size_t k;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next == jobs.size()) return;
+        k = next++;
+      }
+      try {
+        jobs[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+bool smooth(const scheme::Scene& s) {
+  return std::any_of(s.layers.begin(), s.layers.end(), [](const scheme::Layer& l) { return !l.initial.is_constant(); });
+}
+
+double rho0_of(const scheme::Scene& s) {
+  const Material& m = s.materials[s.layers.front().material];
+  if (const auto* mg = std::get_if<MieGruneisen>(&m.eos)) return mg->rho0;
+  return 0.0;
+}
+
+Norms paper_norms(const std::vector<double>& q, const std::vector<double>& ref, double scale) {
+  Norms n;
+  double l2 = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double e = std::abs(q[i] - ref[i]);
+    n.L1 += e;
+    l2 += e * e;
+    n.Linf = std::max(n.Linf, e);
+  }
+  const double cells = static_cast<double>(q.size());
+  return {n.L1 / cells / scale, std::sqrt(l2 / cells) / scale, n.Linf / scale};
+}
+
+std::string sci(double v) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::scientific << std::setprecision(3) << v;
+  return os.str();
+}
+std::string fixed(double v) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << v;
+  return os.str();
+}
+
+}  // namespace
+
+StudyResult run_study(const StudySpec& spec) {
+  if (spec.cells.size() < 2) throw InputError("--cells", "a study needs at least two resolutions");
+  if (!std::is_sorted(spec.cells.begin(), spec.cells.end()) ||
+      std::adjacent_find(spec.cells.begin(), spec.cells.end()) != spec.cells.end())
+    throw InputError("--cells", "resolutions must increase strictly (coarse to fine)");
+  const scheme::Scene base = load_scene(spec);
+  StudyResult out;
+  out.scene = base.name;
+  out.cells = spec.cells;
+  out.reference = spec.reference;
+  out.normalisation = spec.normalisation.value_or(smooth(base) ? Normalisation::paper : Normalisation::absolute);
+  const double length = base.layers.back().x1 - base.layers.front().x0;
+  for (std::size_t n : spec.cells) out.h.push_back(length / static_cast<double>(n));
+
+  // The runs: every level, plus the fine mesh when that is the reference.
+  std::vector<scheme::RunResult> runs(spec.cells.size() + (spec.reference == ReferenceKind::fine_mesh ? 1 : 0));
+  std::vector<std::function<void()>> jobs;
+  std::vector<std::size_t> sizes = spec.cells;
+  if (spec.reference == ReferenceKind::fine_mesh) {
+    if (spec.reference_cells <= spec.cells.back())
+      throw InputError("--reference-cells", "the reference mesh must be finer than the finest level");
+    sizes.push_back(spec.reference_cells);
+  }
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    jobs.emplace_back([&, k] {
+      scheme::Scene s = base;
+      scheme::scale_cells(s, sizes[k]);
+      runs[k] = scheme::run(s);
+    });
+  }
+  // Largest first, so the long run does not start last.
+  std::reverse(jobs.begin(), jobs.end());
+  run_parallel(jobs, spec.threads);
+  out.options = io::to_json(runs.front().options);
+
+  std::optional<ExactReference> exact;
+  std::optional<Profile> stored;
+  switch (spec.reference) {
+    case ReferenceKind::exact:
+      exact = exact_reference(base);
+      out.reference_detail = exact->event;
+      break;
+    case ReferenceKind::fine_mesh:
+      out.reference_detail = "N = " + std::to_string(spec.reference_cells) + ", same scheme";
+      break;
+    case ReferenceKind::file:
+      stored = profile_of(io::read_json_file(spec.reference_file), spec.reference_file);
+      out.reference_detail = spec.reference_file;
+      break;
+  }
+  const double rho0 = rho0_of(base);
+  for (std::size_t k = 0; k < spec.cells.size(); ++k) {
+    const Profile prof = profile_of(runs[k]);
+    Profile ref;
+    if (exact) ref = sample_exact(*exact, prof, runs[k].t);
+    else if (stored) ref = project_in_mass(*stored, prof);
+    else ref = project_in_mass(profile_of(runs.back()), prof);
+    for (const auto& f : kFields) {
+      const auto& q = prof[f.value];
+      const auto& r = ref[f.value];
+      auto& fe = out.fields[static_cast<std::size_t>(f.value)];
+      if (out.normalisation == Normalisation::paper) {
+        double scale = 0.0;
+        for (double v : r) scale = std::max(scale, std::abs(v));
+        if (f.value == Field::rho && rho0 > 0.0) scale = rho0;
+        fe.norms.push_back(paper_norms(q, r, scale > 0.0 ? scale : 1.0));
+      } else {
+        const Norms e = error_norms(q, r, prof.dx);
+        fe.norms.push_back(e);
+        fe.relative.push_back(relative(e, reference_norms(r, prof.dx)));
+      }
+    }
+    out.wall_s.push_back(runs[k].wall_s);
+    out.ns_per_cell_step.push_back(runs[k].ns_per_cell_step());
+  }
+  return out;
+}
+
+io::OrderedJson to_json(const StudyResult& r) {
+  io::OrderedJson j;
+  j["scene"] = r.scene;
+  j["options"] = r.options;
+  j["cells"] = r.cells;
+  j["h"] = r.h;
+  j["reference"] = {{"kind", name_of(r.reference)}, {"detail", r.reference_detail}};
+  j["normalisation"] = name_of(r.normalisation);
+  io::OrderedJson fields;
+  for (const auto& f : kFields) {
+    const FieldErrors& fe = r.fields[static_cast<std::size_t>(f.value)];
+    io::OrderedJson o;
+    std::vector<double> l1, l2, linf;
+    for (const Norms& n : fe.norms) {
+      l1.push_back(n.L1);
+      l2.push_back(n.L2);
+      linf.push_back(n.Linf);
+    }
+    const auto orders = [&](const std::vector<double>& e) { return io::OrderedJson(pairwise_orders(e, r.h)); };
+    o["L1"] = l1;
+    o["L1_order"] = orders(l1);
+    o["L2"] = l2;
+    o["L2_order"] = orders(l2);
+    o["Linf"] = linf;
+    o["Linf_order"] = orders(linf);
+    const PowerFit fit = fit_power_law(l1, r.h);
+    o["fit_order"] = fit.order;
+    o["fit_r2"] = fit.r_squared;
+    if (l1.size() >= 3) {
+      const std::size_t n = l1.size();
+      const Richardson rich = richardson(l1[n - 1], l1[n - 2], l1[n - 3], r.h[n - 1], r.h[n - 2], r.h[n - 3]);
+      o["gci"] = {{"kind", name_of(rich.kind)},
+                  {"order", std::isfinite(rich.order) ? io::OrderedJson(rich.order) : io::OrderedJson(nullptr)},
+                  {"gci_fine", std::isfinite(rich.gci_fine) ? io::OrderedJson(rich.gci_fine) : io::OrderedJson(nullptr)}};
+    } else {
+      o["gci"] = nullptr;
+    }
+    if (!fe.relative.empty()) {
+      std::vector<double> rl1, rl2, rlinf;
+      for (const Norms& n : fe.relative) {
+        rl1.push_back(n.L1);
+        rl2.push_back(n.L2);
+        rlinf.push_back(n.Linf);
+      }
+      o["relative"] = {{"L1", rl1}, {"L2", rl2}, {"Linf", rlinf}};
+    }
+    fields[std::string(f.name)] = o;
+  }
+  j["fields"] = fields;
+  j["timing"] = {{"wall_s", r.wall_s}, {"ns_per_cell_step", r.ns_per_cell_step}};
+  // JSON has no NaN: replace non-finite orders by null.
+  std::function<void(io::OrderedJson&)> clean = [&](io::OrderedJson& x) {
+    if (x.is_number_float() && !std::isfinite(x.get<double>())) x = nullptr;
+    else if (x.is_structured()) for (auto& y : x) clean(y);
+  };
+  clean(j);
+  return j;
+}
+
+std::string to_markdown(const StudyResult& r) {
+  std::ostringstream md;
+  md << "Scene `" << r.scene << "`, reference " << name_of(r.reference) << " (" << r.reference_detail
+     << "), normalisation " << name_of(r.normalisation) << ".\n\n"
+     << "| field | N | L1 | L1 order | L2 | L2 order | Linf | Linf order |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& f : kFields) {
+    const FieldErrors& fe = r.fields[static_cast<std::size_t>(f.value)];
+    std::vector<double> l1, l2, linf;
+    for (const Norms& n : fe.norms) {
+      l1.push_back(n.L1);
+      l2.push_back(n.L2);
+      linf.push_back(n.Linf);
+    }
+    const auto o1 = pairwise_orders(l1, r.h), o2 = pairwise_orders(l2, r.h), oi = pairwise_orders(linf, r.h);
+    for (std::size_t k = 0; k < r.cells.size(); ++k) {
+      md << "| " << (k == 0 ? std::string(f.name) : "") << " | " << r.cells[k] << " | " << sci(l1[k]) << " | "
+         << (k ? fixed(o1[k - 1]) : "—") << " | " << sci(l2[k]) << " | " << (k ? fixed(o2[k - 1]) : "—") << " | "
+         << sci(linf[k]) << " | " << (k ? fixed(oi[k - 1]) : "—") << " |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace ep1d::harness
