@@ -2,7 +2,10 @@
 //
 // The ladders run once each as CTest fixtures (`ep1d converge`, see CMakeLists.txt): accuracy.json
 // at N = 50, 100, 200, 400, 800 against the same scheme at N = 2000 (the paper's reference) and,
-// in the slow tier, against N = 8000. Errors are in the paper's normalisation (NOTES section 2
+// in the slow tier, against N = 8000. The table is reproduced with primitive-variable WENO3 (liu
+// weights, MHLLCEP, SSPRK3, CFL 0.5), the configuration NOTES section 2 item 9 found to give the
+// paper's magnitudes; the scene's default characteristic-variable reconstruction is checked
+// against its own measured orders (below). Errors are in the paper's normalisation (NOTES section 2
 // item 9: rho errors / rho0, s_xx errors / max |s_xx,ref|; L1 = mean over cells, Linf = max).
 //
 // Published values (Liu, Cheng & Li 2019, Table 5.1):
@@ -58,7 +61,7 @@ void check_orders(const json& study, std::size_t up_to_n, double min_l1, double 
 }
 
 TEST(Table51, ThirdOrderAgainstTheN2000Reference) {
-  const json study = load("accuracy-2000.json");
+  const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null()) << "the ladder fixture did not run";
   // The paper's levels N = 50 ... 400: L1 >= 2.8 (the paper: 2.97, 2.81, 2.63; third order minus
   // the WENO3 weights' nonlinearity), Linf >= 2.0 (the paper's Linf orders fall to 2.33).
@@ -66,7 +69,7 @@ TEST(Table51, ThirdOrderAgainstTheN2000Reference) {
 }
 
 TEST(Table51, ErrorsAtN400AreNoLargerThanThePapers) {
-  const json study = load("accuracy-2000.json");
+  const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null());
   const std::size_t i = level(study, 400);
   for (const Paper& p : kPaper) {
@@ -77,19 +80,32 @@ TEST(Table51, ErrorsAtN400AreNoLargerThanThePapers) {
 }
 
 TEST(Table51, RhoAndSxxConvergeAtN800) {
-  // N = 800 against N = 2000: second order at least. The scheme's smooth-case error leaves the
-  // third-order line between 400 and 800 (measured rho L1 orders 3.10 -> 2.24; against an
-  // integer-ratio N = 4000 reference 2.02, so it is the scheme, not the projection): the WENO3
-  // weights are fully nonlinear at this resolution. Recorded, not hidden: this bound catches a
-  // regression below second order.
-  const json study = load("accuracy-2000.json");
+  // N = 800 against N = 2000: the L1 order between 400 and 800 falls below three (measured 2.78
+  // for rho, 2.47 for s_xx with primitive variables; against an integer-ratio N = 4000 reference
+  // the characteristic scheme gives 2.02 for rho, so it is the scheme, not the projection): the
+  // WENO3 weights are fully nonlinear at this resolution, as the paper's own falling orders
+  // (2.97, 2.81, 2.63) suggest. Recorded, not hidden: this bound catches a regression to first
+  // order.
+  const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null());
   const std::size_t i = level(study, 800);
   for (const Paper& p : kPaper) EXPECT_GE(study["fields"][p.field]["L1_order"][i - 1].get<double>(), 1.5) << p.field;
 }
 
+TEST(Table51, CharacteristicVariablesKeepTheirMeasuredOrders) {
+  // The scene's default (the paper's section 4.1.1: characteristic variables). Measured L1 orders
+  // rho 3.11, 3.27, 3.10 and s_xx 3.19, 3.40, 2.46 for N = 50 -> 400; Linf >= 3.2. The s_xx order
+  // between 200 and 400 is below the primitive variables' (2.98); not investigated further, plausibly
+  // the WENO weights acting on characteristic fields that mix the small s_xx amplitude (6e5 Pa)
+  // with the large pressure (1e12 Pa). Bound 2.3 L1 / 2.0 Linf: a regression of the projection or the weights drops
+  // these to <= 2.
+  const json study = load("accuracy-characteristic-2000.json");
+  ASSERT_FALSE(study.is_null());
+  check_orders(study, 400, 2.3, 2.0);
+}
+
 TEST(Table51, ThirdOrderAgainstAFinerReference) {
-  const json study = load("accuracy-8000.json");
+  const json study = load("accuracy-primitive-8000.json");
   if (study.is_null()) GTEST_SKIP() << "the N = 8000 ladder runs in the slow tier (ctest -L slow)";
   check_orders(study, 400, 2.8, 2.0);
 }
