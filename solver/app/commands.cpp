@@ -25,7 +25,7 @@ std::span<const Command> commands() {
        "ep1d golden list [--golden-dir DIR] [--scenes-dir DIR]",
        cmd_golden},
       {"report", "the main job: run the verification campaign and write reports/ (Markdown)",
-       "ep1d report [--out-dir DIR] [--cases FILE]", cmd_report},
+       "ep1d report [--out-dir DIR] [--scenes-dir DIR] [--golden-dir DIR] [--cases FILE] [--threads N]", cmd_report},
       {"list", "list the named choices: solvers, wave speeds, schemes, materials, EOS types", "ep1d list [--json]",
        cmd_list},
   }};

@@ -45,7 +45,18 @@ Profile profile_of(const io::Json& doc, const std::string& what) {
     p.x = c.at("x").get<std::vector<double>>();
     p.dx = c.at("dx").get<std::vector<double>>();
     for (const auto& f : kFields) p[f.value] = c.at(std::string(f.name)).get<std::vector<double>>();
-    p.material = c.at("material").get<std::vector<std::uint32_t>>();
+    // Materials are written by name (ep1d run) or by index: map names to indices in order of appearance.
+    std::vector<std::string> names;
+    for (const auto& m : c.at("material")) {
+      if (m.is_number()) {
+        p.material.push_back(m.get<std::uint32_t>());
+        continue;
+      }
+      const std::string name = m.get<std::string>();
+      auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) it = names.insert(names.end(), name);
+      p.material.push_back(static_cast<std::uint32_t>(it - names.begin()));
+    }
   } catch (const std::exception& e) {
     throw InputError(what, std::string("not an ep1d run output: ") + e.what());
   }

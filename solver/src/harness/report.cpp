@@ -1,0 +1,536 @@
+// The verification campaign (harness/report.hpp).
+#include "ep1d/harness/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/harness/reference.hpp"
+#include "ep1d/harness/study.hpp"
+#include "ep1d/io/model_json.hpp"
+#include "ep1d/io/provenance.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d/riemann/riemann.hpp"
+
+namespace ep1d::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sci(double v, int digits = 2) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::scientific << std::setprecision(digits) << v;
+  return os.str();
+}
+std::string fix(double v, int digits = 2) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+std::string num(double v, int digits = 7) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::setprecision(digits) << (v == 0.0 ? 0.0 : v);
+  return os.str();
+}
+
+void progress(const std::string& what) { std::cerr << "ep1d report: " << what << "\n"; }
+
+/// Runs independent jobs on `threads` threads; rethrows the first failure after joining.
+void parallel(std::vector<std::function<void()>>& jobs, unsigned threads) {
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::size_t next = 0;
+  std::mutex m;
+  auto worker = [&] {
+    for (;;) {
+      std::size_t k;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next == jobs.size()) return;
+        k = next++;
+      }
+      try {
+        jobs[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+void write(const fs::path& p, const std::string& text) { io::write_file_atomic(p.string(), text); }
+
+// ---- Riemann level ----------------------------------------------------------------------------
+
+struct Case {
+  std::string name;
+  State left, right;
+  Material left_material, right_material;
+};
+
+std::vector<Case> read_cases(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("--cases", file + ": cannot open file");
+  std::vector<Case> cases;
+  std::string line;
+  for (std::size_t lineno = 1; std::getline(in, line); ++lineno) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = file + ":" + std::to_string(lineno);
+    const io::Json j = io::parse_json_text(line, where);
+    io::ObjectReader r(j, where);
+    Case c;
+    c.name = r.string("name");
+    const auto l = io::parse_state(r.at("left"), where + ": left");
+    const auto rt = io::parse_state(r.at("right"), where + ": right");
+    r.finish();
+    c.left = l.state;
+    c.right = rt.state;
+    c.left_material = l.material;
+    c.right_material = rt.material;
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::fmax(std::abs(b), 1e-300); }
+
+void riemann_section(const ReportSpec& spec, std::ostream& md, std::vector<std::string>& headline) {
+  const auto cases = read_cases(spec.riemann_cases);
+  progress("Riemann level (" + std::to_string(cases.size()) + " cases, error maps)");
+  md << "## Riemann level\n\n### The paper's cases\n\nCases: `" << spec.riemann_cases
+     << "` (the file `ep1d riemann --batch` reads). Errors are relative to the exact solver's u* (as a"
+        " fraction of the velocity jump) and sigma*.\n\n";
+  for (const Case& c : cases) {
+    const RiemannResult ex = solve_riemann(RiemannSolverKind::exact, WaveSpeeds::paper, c.left, c.right,
+                                           c.left_material, c.right_material);
+    md << "**" << c.name << "** — exact: u* = " << num(ex.u_star, 10) << " m/s, σ* = " << num(ex.sigma_star, 10)
+       << " Pa, plastic waves " << (ex.plastic_left ? "left " : "") << (ex.plastic_right ? "right" : "")
+       << "\n\n| solver | wave speeds | u* (m/s) | σ*_L (Pa) | σ*_R (Pa) | err u* | err σ*_L | err σ*_R |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    const double du = std::fmax(std::abs(c.left.u - c.right.u), 1.0);
+    for (const auto& solver : kRiemannSolvers) {
+      if (solver.value == RiemannSolverKind::exact) continue;
+      for (const auto& ws : kWaveSpeeds) {
+        const RiemannResult r = solve_riemann(solver.value, ws.value, c.left, c.right, c.left_material, c.right_material);
+        md << "| " << solver.name << " | " << ws.name << " | " << num(r.u_star, 10) << " | " << num(r.sigma_star, 10)
+           << " | " << num(r.sigma_star_right, 10) << " | " << sci(std::abs(r.u_star - ex.u_star) / du) << " | "
+           << sci(rel(r.sigma_star, ex.sigma_star)) << " | " << sci(rel(r.sigma_star_right, ex.sigma_star)) << " |\n";
+      }
+    }
+    md << "\n";
+  }
+
+  // Error maps: flyer at v onto a plate at rest, for every material pair and both initial yield
+  // states (s = 0, or both sides on their compressive yield surface as after an impact).
+  md << "### Error maps\n\nFlyer at speed v onto a plate at rest (p = 1e5 Pa). Entry: relative error of σ* against"
+        " the exact solver (σ*_L for HLLCE), paper wave speeds. Rows: v; columns: material pair and initial"
+        " yield state (rest: s = 0; yielded: both sides at s = −2Y0/3).\n\n";
+  const char* metals[] = {"copper", "aluminium"};
+  const double speeds[] = {10, 30, 60, 100, 200, 400, 800};
+  double worst_sigma_jump[2] = {0, 0}, worst_p_jump[2] = {0, 0};
+  for (const auto solver : {RiemannSolverKind::mhllcep, RiemannSolverKind::hllce}) {
+    md << "**" << name_of(solver) << "**\n\n| v (m/s) |";
+    for (const char* a : metals)
+      for (const char* b : metals)
+        for (const char* y : {"rest", "yielded"}) md << " " << a << "/" << b << " " << y << " |";
+    md << "\n|---:|" << std::string(8, '-') << "";
+    for (int k = 0; k < 8; ++k) md << "---:|";
+    md << "\n";
+    for (double v : speeds) {
+      md << "| " << v << " |";
+      for (const char* a : metals) {
+        for (const char* b : metals) {
+          for (double yf : {0.0, 1.0}) {
+            const Material& ma = builtin_material(a);
+            const Material& mb = builtin_material(b);
+            const double ra = std::get<MieGruneisen>(ma.eos).rho0, rb = std::get<MieGruneisen>(mb.eos).rho0;
+            const State l{ra, v, 1e5, -yf * 2.0 * ma.yield_strength() / 3.0};
+            const State r{rb, 0.0, 1e5, -yf * 2.0 * mb.yield_strength() / 3.0};
+            const RiemannResult res = solve_riemann(solver, WaveSpeeds::paper, l, r, ma, mb);
+            std::string cell;
+            try {
+              const RiemannResult ex = solve_riemann(RiemannSolverKind::exact, WaveSpeeds::paper, l, r, ma, mb);
+              cell = sci(rel(res.sigma_star, ex.sigma_star), 1);
+            } catch (const std::exception&) {
+              cell = "n/a";
+            }
+            md << " " << cell << " |";
+            const std::size_t k = solver == RiemannSolverKind::mhllcep ? 0 : 1;
+            const double scale = std::abs(res.sigma_star);
+            worst_sigma_jump[k] = std::fmax(worst_sigma_jump[k], std::abs(res.left_star.sigma() - res.right_star.sigma()) / scale);
+            worst_p_jump[k] = std::fmax(worst_p_jump[k], std::abs(res.left_star.p - res.right_star.p) / scale);
+          }
+        }
+      }
+      md << "\n";
+    }
+    md << "\n";
+  }
+  md << "### Which invariant each solver keeps\n\nOver the same grid, the largest jump across the contact relative"
+        " to |σ*|:\n\n| solver | max \\|σ*_L − σ*_R\\| / \\|σ*\\| | max \\|p*_L − p*_R\\| / \\|σ*\\| |\n|---|---:|---:|\n"
+     << "| mhllcep | " << sci(worst_sigma_jump[0]) << " | " << sci(worst_p_jump[0]) << " |\n"
+     << "| hllce | " << sci(worst_sigma_jump[1]) << " | " << sci(worst_p_jump[1]) << " |\n\n"
+     << "MHLLCEP keeps σ continuous by construction (eq. 3.18) and lets p jump where the deviators differ; HLLCE keeps"
+        " p continuous and lets σ jump when the two sides clamp to different yield strengths (NOTES section 3).\n\n";
+  headline.push_back("Riemann level: MHLLCEP's largest σ* jump at a contact over the impact grid " +
+                     sci(worst_sigma_jump[0]) + " (round-off); HLLCE's " + sci(worst_sigma_jump[1]) + ".");
+}
+
+// ---- Studies ---------------------------------------------------------------------------------
+
+struct Config {
+  std::string label;
+  std::vector<std::string> sets;
+};
+
+const std::vector<Config>& configs() {
+  static const std::vector<Config> c = {
+      {"mhllcep weno3", {"scheme.riemann=mhllcep"}},
+      {"hllce weno3", {"scheme.riemann=hllce"}},
+      {"mhllcep first-order", {"scheme.riemann=mhllcep", "scheme.reconstruction=first-order", "scheme.time=euler"}},
+      {"hllce first-order", {"scheme.riemann=hllce", "scheme.reconstruction=first-order", "scheme.time=euler"}},
+  };
+  return c;
+}
+
+struct SceneStudy {
+  std::string scene;
+  std::string config;
+  StudyResult result;
+};
+
+io::OrderedJson study_json(const StudyResult& r, const std::string& label) {
+  io::OrderedJson j = to_json(r);
+  j["label"] = label;
+  return j;
+}
+
+double field_l1(const StudyResult& r, Field f, std::size_t level) {
+  return r.fields[static_cast<std::size_t>(f)].norms[level].L1;
+}
+
+// ---- Profiles ----------------------------------------------------------------------------------
+
+io::OrderedJson profile_json(const Profile& p, const std::string& label) {
+  io::OrderedJson j;
+  j["label"] = label;
+  j["x"] = p.x;
+  for (const auto& f : kFields) j[std::string(f.name)] = p[f.value];
+  return j;
+}
+
+scheme::Scene load_scene(const std::string& file, const std::vector<std::string>& sets, std::size_t cells) {
+  io::Json doc = io::read_json_file(file);
+  for (const auto& s : sets) io::apply_set(doc, s);
+  scheme::Scene sc = io::parse_scene(doc);
+  if (cells) scheme::scale_cells(sc, cells);
+  return sc;
+}
+
+/// |sigma| jump between the two cells adjacent to each material interface (max over interfaces).
+double interface_sigma_jump(const scheme::RunResult& r) {
+  double jump = 0.0;
+  for (std::size_t i = 0; i + 1 < r.cells.material.size(); ++i)
+    if (r.cells.material[i] != r.cells.material[i + 1]) jump = std::max(jump, std::abs(r.cells.sigma[i] - r.cells.sigma[i + 1]));
+  return jump;
+}
+
+}  // namespace
+
+std::vector<std::string> write_reports(const ReportSpec& spec) {
+  const fs::path out(spec.out_dir), data = out / "data";
+  fs::create_directories(data);
+  const auto& prov = io::provenance();
+  const std::string stamp = "Generated by `ep1d report` from commit `" + prov.git_sha + "`" +
+                            (prov.git_dirty ? " (with uncommitted changes)" : "") + ", " + prov.compiler + ", " +
+                            prov.build_type + " build. Scenes: `" + spec.scenes_dir + "/*.json`.\n\n";
+  std::vector<std::string> headline;
+
+  // 1. Accuracy (Table 5.1).
+  progress("accuracy ladders (Table 5.1)");
+  const std::string acc_file = (fs::path(spec.scenes_dir) / "accuracy.json").string();
+  const std::vector<std::size_t> acc_cells{50, 100, 200, 400, 800};
+  struct AccStudy {
+    std::string label;
+    StudySpec spec;
+    StudyResult result;
+  };
+  std::vector<AccStudy> acc = {
+      {"primitive, ref N=2000", {acc_file, {"scheme.variables=primitive"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
+      {"characteristic, ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
+      {"primitive, ref N=8000", {acc_file, {"scheme.variables=primitive"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1}, {}},
+  };
+
+  // 2. Scheme-level studies on the Riemann scenes (vs exact) and Wilkins (vs its reference golden).
+  const std::vector<std::string> riemann_scenes{"piston", "impact-elastic", "impact-plastic", "impact-plastic-mirror",
+                                                "wilkins-early"};
+  const std::vector<std::size_t> ladder{100, 200, 400, 800};
+  std::vector<SceneStudy> studies;
+  std::vector<StudySpec> specs;
+  for (const auto& scene : riemann_scenes)
+    for (const auto& c : configs()) {
+      studies.push_back({scene, c.label, {}});
+      specs.push_back({(fs::path(spec.scenes_dir) / (scene + ".json")).string(), c.sets, ladder, ReferenceKind::exact, 0, {}, Normalisation::absolute, 1});
+    }
+  const std::string wilkins_ref = (fs::path(spec.golden_dir) / "wilkins" / "reference.json").string();
+  const bool have_wilkins_ref = fs::exists(wilkins_ref);
+  if (have_wilkins_ref)
+    for (const auto& c : configs()) {
+      studies.push_back({"wilkins", c.label, {}});
+      specs.push_back({(fs::path(spec.scenes_dir) / "wilkins.json").string(), c.sets, ladder, ReferenceKind::file, 0, wilkins_ref, Normalisation::absolute, 1});
+    }
+
+  // 3. Profiles at N = 400 for both solvers (WENO3), every scene.
+  const std::vector<std::string> profile_scenes = [&] {
+    auto v = riemann_scenes;
+    if (have_wilkins_ref) v.push_back("wilkins");
+    return v;
+  }();
+  std::map<std::pair<std::string, std::string>, scheme::RunResult> profile_runs;
+  std::mutex profile_mutex;
+
+  std::vector<std::function<void()>> jobs;
+  for (auto& a : acc) jobs.emplace_back([&a] { a.result = run_study(a.spec); });
+  for (std::size_t k = 0; k < studies.size(); ++k) jobs.emplace_back([&, k] { studies[k].result = run_study(specs[k]); });
+  for (const auto& scene : profile_scenes)
+    for (const char* solver : {"mhllcep", "hllce"})
+      jobs.emplace_back([&, scene, solver] {
+        const auto sc = load_scene((fs::path(spec.scenes_dir) / (scene + ".json")).string(),
+                                   {std::string("scheme.riemann=") + solver}, 400);
+        scheme::RunResult r = scheme::run(sc);
+        std::lock_guard<std::mutex> lock(profile_mutex);
+        profile_runs.emplace(std::make_pair(scene, std::string(solver)), std::move(r));
+      });
+  progress(std::to_string(jobs.size()) + " independent runs and studies on " + std::to_string(spec.threads) + " threads");
+  // The most expensive first (the N = 8000 accuracy reference), so it does not start last.
+  std::swap(jobs[0], jobs[2]);  // (each job writes its own result: only the start order changes)
+  parallel(jobs, spec.threads);
+
+  // ---- accuracy.md ----
+  {
+    std::ostringstream md;
+    md << "# Accuracy: Table 5.1 side by side\n\n" << stamp
+       << "Scene `accuracy.json` (paper 5.1): smooth periodic copper, t = 1e-4 s. Errors in the paper's normalisation"
+          " (NOTES section 2 item 9): ρ errors / ρ0, s_xx errors / max|s_xx,ref|, L1 = mean over cells, L∞ = max."
+          " The reference is the same scheme on a fine mesh, projected in the mass coordinate. Primitive-variable"
+          " WENO3 (liu weights) is the configuration that reproduces the paper's table (NOTES item 9); the scene's"
+          " default, characteristic variables (paper 4.1.1), is shown too.\n\n";
+    const double paper_l1[2][4] = {{7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7}, {8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6}};
+    const double paper_linf[2][4] = {{3.34e-4, 3.47e-5, 6.85e-6, 1.33e-6}, {3.55e-3, 3.68e-4, 7.27e-5, 1.42e-5}};
+    const Field fields[2] = {Field::rho, Field::s_xx};
+    for (const auto& a : acc) {
+      md << "## " << a.label << "\n\n| field | N | paper L1 | ours L1 | paper order | ours order | paper L∞ | ours L∞ |"
+                                 " paper order | ours order |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      for (int f = 0; f < 2; ++f) {
+        const auto& fe = a.result.fields[static_cast<std::size_t>(fields[f])];
+        std::vector<double> l1, linf;
+        for (const auto& n : fe.norms) {
+          l1.push_back(n.L1);
+          linf.push_back(n.Linf);
+        }
+        const auto o1 = pairwise_orders(l1, a.result.h), oi = pairwise_orders(linf, a.result.h);
+        for (std::size_t k = 0; k < l1.size(); ++k) {
+          const bool in_paper = k < 4;
+          const auto paper_order = [&](const double (&e)[2][4]) {
+            return (in_paper && k > 0) ? fix(std::log(e[f][k - 1] / e[f][k]) / std::log(2.0)) : std::string("—");
+          };
+          md << "| " << (k == 0 ? name_of(fields[f]) : "") << " | " << a.result.cells[k] << " | "
+             << (in_paper ? sci(paper_l1[f][k]) : "—") << " | " << sci(l1[k]) << " | " << paper_order(paper_l1) << " | "
+             << (k ? fix(o1[k - 1]) : "—") << " | " << (in_paper ? sci(paper_linf[f][k]) : "—") << " | " << sci(linf[k])
+             << " | " << paper_order(paper_linf) << " | " << (k ? fix(oi[k - 1]) : "—") << " |\n";
+        }
+      }
+      md << "\n";
+    }
+    md << "![convergence](accuracy.png)\n\nThe dashed line is a third-order guide. The paper's orders are computed"
+          " from its printed errors.\n";
+    write(out / "accuracy.md", md.str());
+    io::OrderedJson plot{{"kind", "convergence"}, {"title", "Table 5.1: L1 errors (paper normalisation)"},
+                         {"fields", {"rho", "s_xx"}}, {"norm", "L1"}, {"guide_order", 3}, {"studies", io::OrderedJson::array()}};
+    for (const auto& a : acc) plot["studies"].push_back(study_json(a.result, a.label));
+    write(data / "accuracy.json", plot.dump(1));
+    const auto& p = acc[0].result;  // primitive vs 2000
+    const auto orders = [&](Field f) {
+      std::vector<double> l1;
+      for (std::size_t k = 0; k < 4; ++k) l1.push_back(field_l1(p, f, k));
+      std::string o;
+      for (double x : pairwise_orders(l1, std::vector<double>(p.h.begin(), p.h.begin() + 4))) o += (o.empty() ? "" : ", ") + fix(x);
+      return o;
+    };
+    headline.push_back("Table 5.1 (primitive WENO3, ref N = 2000): L1 at N = 400 ρ " + sci(field_l1(p, Field::rho, 3)) +
+                       " (paper 2.25e-07), s_xx " + sci(field_l1(p, Field::s_xx, 3)) + " (paper 2.39e-06); L1 orders ρ " +
+                       orders(Field::rho) + " (paper 2.97, 2.81, 2.63), s_xx " + orders(Field::s_xx) + " (paper 2.98, 2.81, 2.63).");
+  }
+
+  // ---- mhllcep-vs-hllce.md ----
+  {
+    std::ostringstream md;
+    md << "# MHLLCEP against HLLCE\n\n" << stamp;
+    riemann_section(spec, md, headline);
+    md << "## Scheme level\n\nEvery Riemann-type scene against its exact solution (`ep1d exact`, sampled at the"
+          " Eulerian cell centres); Wilkins to 5 µs against its fine-mesh reference golden (N = 8000). L1 = Σ|q − q_ref| dx"
+          " (SI units ×m). Profiles at N = 400, WENO3.\n\n";
+    for (const auto& scene : profile_scenes) {
+      md << "### " << scene << "\n\n| configuration | N | L1 ρ | L1 u | L1 p | L1 s_xx | order u |\n|---|---:|---:|---:|---:|---:|---:|\n";
+      for (const auto& s : studies) {
+        if (s.scene != scene) continue;
+        const auto& r = s.result;
+        std::vector<double> lu;
+        for (std::size_t k = 0; k < r.cells.size(); ++k) lu.push_back(field_l1(r, Field::u, k));
+        const auto ou = pairwise_orders(lu, r.h);
+        for (std::size_t k = 0; k < r.cells.size(); ++k)
+          md << "| " << (k == 0 ? s.config : "") << " | " << r.cells[k] << " | " << sci(field_l1(r, Field::rho, k)) << " | "
+             << sci(field_l1(r, Field::u, k)) << " | " << sci(field_l1(r, Field::p, k)) << " | "
+             << sci(field_l1(r, Field::s_xx, k)) << " | " << (k ? fix(ou[k - 1]) : "—") << " |\n";
+      }
+      const auto& rm = profile_runs.at({scene, "mhllcep"});
+      const auto& rh = profile_runs.at({scene, "hllce"});
+      const bool multi = std::adjacent_find(rm.cells.material.begin(), rm.cells.material.end(), std::not_equal_to<>()) != rm.cells.material.end();
+      if (multi) {
+        md << "\nσ jump between the two cells at the interface, N = 400: MHLLCEP " << sci(interface_sigma_jump(rm))
+           << " Pa, HLLCE " << sci(interface_sigma_jump(rh)) << " Pa (exact: 0).\n";
+        if (scene == "impact-plastic")
+          headline.push_back("impact-plastic (N = 400): σ jump at the Cu/Al interface MHLLCEP " + sci(interface_sigma_jump(rm)) +
+                             " Pa, HLLCE " + sci(interface_sigma_jump(rh)) + " Pa.");
+      }
+      // Profile data (reference: exact on a fine sampling, or the reference golden).
+      io::OrderedJson plot{{"kind", "profiles"}, {"title", scene + ": N = 400, WENO3"},
+                           {"fields", {"rho", "u", "p", "s_xx", "sigma"}}, {"runs", io::OrderedJson::array()}};
+      plot["runs"].push_back(profile_json(profile_of(rm), "MHLLCEP"));
+      plot["runs"].push_back(profile_json(profile_of(rh), "HLLCE"));
+      const scheme::Scene sc = load_scene((fs::path(spec.scenes_dir) / (scene + ".json")).string(), {}, 0);
+      const double length = sc.layers.back().x1 - sc.layers.front().x0;
+      double zoom_center = 0.0;
+      if (scene == "wilkins") {
+        const Profile ref = profile_of(io::read_json_file(wilkins_ref), wilkins_ref);
+        plot["reference"] = profile_json(ref, "reference N = 8000");
+        const scheme::Scene s400 = load_scene((fs::path(spec.scenes_dir) / "wilkins.json").string(), {}, 400);
+        zoom_center = rm.node_x[s400.layers.front().cells];  // the flyer / target interface
+      } else {
+        const ExactReference ex = exact_reference(sc);
+        Profile fine;
+        const double x0 = rm.node_x.front(), x1 = rm.node_x.back();
+        for (int i = 0; i < 4000; ++i) fine.x.push_back(x0 + (x1 - x0) * (i + 0.5) / 4000.0);
+        fine.dx.assign(fine.x.size(), (x1 - x0) / 4000.0);
+        fine.mass.assign(fine.x.size(), 0.0);
+        plot["reference"] = profile_json(sample_exact(ex, fine, rm.t), "exact");
+        zoom_center = multi ? ex.x_event + ex.solution.u_star * rm.t
+                            : ex.x_event + rm.t * ex.solution.waves().back().head;
+      }
+      plot["zoom"] = {zoom_center - length / 20, zoom_center + length / 20};
+      write(data / ("profiles-" + scene + ".json"), plot.dump());
+      md << "\n![" << scene << "](profiles-" << scene << ".png)\n\n";
+    }
+    const auto find = [&](const std::string& scene, const std::string& config) -> const StudyResult& {
+      for (const auto& s : studies)
+        if (s.scene == scene && s.config == config) return s.result;
+      throw std::logic_error("no study " + scene + " " + config);
+    };
+    const auto& pm = find("piston", "mhllcep weno3");
+    headline.push_back("piston N = 400 (MHLLCEP, WENO3) vs exact: L1(u) " + sci(field_l1(pm, Field::u, 2)) +
+                       " m²/s, L1(p) " + sci(field_l1(pm, Field::p, 2)) + " Pa·m (the authors' code: 0.138 and 4.69e6).");
+    write(out / "mhllcep-vs-hllce.md", md.str());
+
+    // ---- work-precision.md ----
+    std::ostringstream wp;
+    wp << "# Work against precision\n\n" << stamp
+       << "L1 error of u (of ρ for the accuracy scene) against the run's wall time (one thread; two runs in parallel on"
+          " two cores, so the times are comparable with each other, not with an idle machine). Timings vary between"
+          " runs; everything else in this file is reproducible.\n\n";
+    io::OrderedJson wpd{{"kind", "work-precision"}, {"title", "L1 error against CPU time"}, {"points", io::OrderedJson::array()},
+                        {"error_label", "L1 error (u: m²/s; accuracy: ρ, paper normalisation)"}};
+    const std::vector<std::string> wp_scenes{"piston", "impact-plastic", "wilkins"};
+    for (const auto& scene : wp_scenes) {
+      bool any = false;
+      for (const auto& s : studies) any = any || s.scene == scene;
+      if (!any) continue;
+      wp << "## " << scene << "\n\n| configuration | N | L1 u | time (s) | ns per cell-step |\n|---|---:|---:|---:|---:|\n";
+      double target = NAN;
+      for (const auto& s : studies) {
+        if (s.scene != scene) continue;
+        const auto& r = s.result;
+        if (s.config == "mhllcep weno3") target = field_l1(r, Field::u, 2);
+        for (std::size_t k = 0; k < r.cells.size(); ++k) {
+          wp << "| " << (k == 0 ? s.config : "") << " | " << r.cells[k] << " | " << sci(field_l1(r, Field::u, k)) << " | "
+             << sci(r.wall_s[k]) << " | " << fix(r.ns_per_cell_step[k], 0) << " |\n";
+          wpd["points"].push_back({{"series", scene + ": " + s.config}, {"label", std::to_string(r.cells[k])},
+                                   {"cpu_s", r.wall_s[k]}, {"error", field_l1(r, Field::u, k)}});
+        }
+      }
+      // Efficiency: time each configuration needs for the target error (log-log interpolation).
+      wp << "\nTime to reach L1(u) = " << sci(target) << " (MHLLCEP WENO3 at N = 400), interpolated in log-log:\n\n"
+            "| configuration | time (s) |\n|---|---:|\n";
+      std::string best;
+      double best_t = INFINITY;
+      for (const auto& s : studies) {
+        if (s.scene != scene) continue;
+        const auto& r = s.result;
+        double t_need = NAN;
+        for (std::size_t k = 0; k + 1 < r.cells.size(); ++k) {
+          const double e0 = field_l1(r, Field::u, k), e1 = field_l1(r, Field::u, k + 1);
+          if ((e0 - target) * (e1 - target) <= 0.0 && e0 != e1) {
+            const double a = std::log(target / e0) / std::log(e1 / e0);
+            t_need = std::exp(std::log(r.wall_s[k]) + a * (std::log(r.wall_s[k + 1]) - std::log(r.wall_s[k])));
+            break;
+          }
+        }
+        wp << "| " << s.config << " | " << (std::isfinite(t_need) ? sci(t_need) : "not reached by N = 800") << " |\n";
+        if (std::isfinite(t_need) && t_need < best_t) {
+          best_t = t_need;
+          best = s.config;
+        }
+      }
+      wp << "\nCheapest for this target: **" << (best.empty() ? "—" : best) << "**.\n\n";
+    }
+    for (const auto& a : acc) {
+      if (a.spec.reference_cells != 2000) continue;
+      for (std::size_t k = 0; k < a.result.cells.size(); ++k)
+        wpd["points"].push_back({{"series", "accuracy: " + a.label}, {"label", std::to_string(a.result.cells[k])},
+                                 {"cpu_s", a.result.wall_s[k]}, {"error", field_l1(a.result, Field::rho, k)}});
+    }
+    wp << "![work-precision](work-precision.png)\n";
+    write(out / "work-precision.md", wp.str());
+    write(data / "work-precision.json", wpd.dump(1));
+  }
+
+  // ---- index.md ----
+  std::ostringstream index;
+  index << "# ep1d verification report\n\n" << stamp
+        << "| report | contents |\n|---|---|\n"
+        << "| [accuracy.md](accuracy.md) | Table 5.1 side by side, against N = 2000 and N = 8000; convergence plot |\n"
+        << "| [mhllcep-vs-hllce.md](mhllcep-vs-hllce.md) | Riemann level (paper cases, error maps, invariants) and scheme"
+           " level (every scene: L1 against N, profiles, the interface σ jump) |\n"
+        << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n\n"
+        << "## Headline figures\n\n";
+  for (const auto& h : headline) index << "- " << h << "\n";
+  index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";
+  write(out / "index.md", index.str());
+
+  // ---- plots ----
+  if (fs::exists(spec.plot_script)) {
+    progress("plots (" + spec.plot_script + ")");
+    const std::string cmd = "/usr/bin/python3 '" + spec.plot_script + "' '" + out.string() + "'";
+    if (std::system(cmd.c_str()) != 0) throw PhysicsError("the plot script failed: " + cmd);
+  }
+  return headline;
+}
+
+}  // namespace ep1d::harness
