@@ -1,4 +1,21 @@
 # The Lagrangian scheme and the paper's scenes (issue 4).
 ep1d_add_gtest(ep1d_scheme_tests
-  SOURCES reconstruction_test.cpp conservation_test.cpp
+  SOURCES reconstruction_test.cpp conservation_test.cpp symmetry_test.cpp
   LABELS scheme)
+# Scene files, and the scheme against the exact solver: the N = 400 bounds and the free-surface
+# release (fast); the N = 100 ... 800 convergence studies (slow).
+ep1d_add_gtest(ep1d_scenes_tests
+  SOURCES scene_json_test.cpp exact_comparison_test.cpp
+  LABELS scheme scenes)
+ep1d_add_gtest(ep1d_scenes_convergence_tests
+  SOURCES convergence_test.cpp
+  LABELS scheme scenes slow
+  TIMEOUT 300)
+# ep1d run, end to end.
+ep1d_add_cli_test(cli_run_piston COMMAND run verification/scenes/piston.json --cells 40 --set t_end=1e-5
+  LABELS scheme cli PASS_REGEX "\"ns_per_cell_step\"")
+ep1d_add_cli_test(cli_run_bad_set COMMAND run verification/scenes/piston.json --set scheme.riemann=roe
+  LABELS scheme cli WILL_FAIL)
+# A piston at 10 km/s crushes copper past the EOS singularity: the run stops naming cell, step, t.
+ep1d_add_cli_test(cli_run_blow_up COMMAND run verification/scenes/piston.json --cells 40 --set boundaries.left.u=1e4
+  LABELS scheme cli PASS_REGEX "blow-up in cell [0-9]+ .* at step [0-9]+, t = ")

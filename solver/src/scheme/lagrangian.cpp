@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <cstdint>
 #include <string>
 
 #include "ep1d/core/error.hpp"
@@ -312,7 +313,19 @@ LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, B
   if ((left_.kind == BoundaryKind::periodic) != (right_.kind == BoundaryKind::periodic))
     throw InputError("boundaries", "periodic must be given on both sides or on neither");
   periodic_ = left_.kind == BoundaryKind::periodic;
-  if (mesh_.segments.empty()) rebuild_segments(mesh_);
+  // The marker (4.16) names materials, not keys: two entries with identical parameters are one
+  // material, so no interface (ghost cells, two-material Riemann problem) separates them.
+  std::vector<std::uint32_t> canonical(materials_.size());
+  for (std::size_t k = 0; k < materials_.size(); ++k) {
+    canonical[k] = static_cast<std::uint32_t>(k);
+    for (std::size_t j = 0; j < k; ++j)
+      if (same_parameters(materials_[j], materials_[k])) {
+        canonical[k] = static_cast<std::uint32_t>(j);
+        break;
+      }
+  }
+  for (auto& id : mesh_.material) id = canonical.at(id);
+  rebuild_segments(mesh_);
   for (const Segment& seg : mesh_.segments) any_strength_ = any_strength_ || materials_.at(seg.material).has_strength();
   x0_.resize(n + 1);
   momentum0_.resize(n);

@@ -1,0 +1,149 @@
+// Properties of the scheme that hold to round-off: a split single material is the interface-free
+// run; a stationary contact stays at rest; impact-plastic and impact-plastic-mirror are mirror +
+// Galilean images of each other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "ep1d/io/json_reader.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d/scheme/lagrangian.hpp"
+#include "ep1d/scheme/mesh.hpp"
+#include "ep1d_test.hpp"
+#include "scheme_test_support.hpp"
+
+namespace ep1d::scheme {
+namespace {
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+class Solvers : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Solvers, SplitSingleMaterialIsTheInterfaceFreeRun) {
+  // piston.json at N = 100, and the same mesh with the right half marked as a second material
+  // entry of identical parameters (an inline copy of copper). Identical parameters are one
+  // material to the marker (4.16), so no interface path is taken and the result is the same run:
+  // bit-identical (same mesh, same arithmetic). The scene parser merges such keys as well.
+  const std::string solver = GetParam();
+  Scene sc = test::load_scene("piston", {"scheme.riemann=" + solver}, 100);
+  LagrangianScheme whole(sc, sc.options);
+  std::vector<Material> two = sc.materials;
+  two.push_back(Material{"copper-copy", MieGruneisen{8930, 3940, 2, 1.49}, ElasticPerfectlyPlastic{4.5e10, 9e7}});
+  Mesh mesh = build_mesh(sc);
+  for (std::size_t i = 50; i < 100; ++i) mesh.material[i] = 1;
+  LagrangianScheme split(two, mesh, sc.left, sc.right, sc.options);
+  ASSERT_EQ(split.mesh().segments.size(), 1u);
+  double t = 0.0;
+  for (std::size_t n = 0; t < sc.t_end; ++n) {
+    const double dt = std::min(whole.stable_dt(n, t), sc.t_end - t);
+    ASSERT_EQ(dt, std::min(split.stable_dt(n, t), sc.t_end - t));
+    whole.step(dt);
+    split.step(dt);
+    t += dt;
+  }
+  EXPECT_EQ(whole.mesh().x, split.mesh().x);
+  EXPECT_EQ(whole.mesh().momentum, split.mesh().momentum);
+  EXPECT_EQ(whole.mesh().energy, split.mesh().energy);
+  EXPECT_EQ(whole.mesh().s, split.mesh().s);
+
+  // The scene form: two keys, identical parameters, one material.
+  io::Json doc = io::read_json_file(test::scene_path("piston"));
+  doc["materials"]["copper-copy"] = io::Json::parse(
+      R"({"eos": {"type": "mie-gruneisen", "rho0": 8930, "a0": 3940, "gamma0": 2, "s": 1.49},
+          "shear_modulus": 4.5e10, "yield_strength": 9e7})");
+  io::Json second = doc["layers"][0];
+  doc["layers"][0]["x"] = {0.0, 0.5};
+  second["material"] = "copper-copy";
+  second["x"] = {0.5, 1.0};
+  doc["layers"].push_back(second);
+  EXPECT_EQ(io::parse_scene(doc).materials.size(), 1u);
+}
+
+TEST_P(Solvers, StationaryContactStaysAtRest) {
+  // Cu | Al at equal sigma = -1.03 GPa and u = 0, with different p and s on the two sides (Cu
+  // p = 1 GPa, s = -30 MPa; Al p = 0.98 GPa, s = -50 MPa), walls at both ends. The exact solution
+  // is the initial data. Ghost cells (4.17)-(4.18) reproduce the own cell here and both solvers
+  // return u* = 0, sigma* = sigma at the contact, so everything stays put: u within 1e-9 m/s and
+  // p, s within 1e-10 of 1 GPa. Measured: |u| = 0; p and s drift together (sigma unchanged) by
+  // 1.05e-3 Pa = 1e-12 relative, the round-off of p = A(rho) + B e with A ~ 1 GPa, carried by the
+  // stationary (u, sigma)-preserving mode r_2.
+  const std::string solver = GetParam();
+  const io::Json doc = io::Json::parse(R"({
+    "name": "stationary-contact",
+    "materials": {"copper": "copper", "aluminium": "aluminium"},
+    "layers": [
+      {"material": "copper", "x": [0, 0.01], "cells": 40, "initial": {"rho": 8950, "u": 0, "p": 1e9, "s_xx": -3e7}},
+      {"material": "aluminium", "x": [0.01, 0.02], "cells": 40, "initial": {"rho": 2800, "u": 0, "p": 0.98e9, "s_xx": -5e7}}
+    ],
+    "boundaries": {"left": {"type": "wall"}, "right": {"type": "wall"}},
+    "t_end": 2e-6})");
+  Scene sc = io::parse_scene(doc);
+  sc.options.riemann = parse_choice<RiemannSolverKind>(solver, "solver");
+  const RunResult r = run(sc);
+  ASSERT_GT(r.steps, 50u);
+  for (std::size_t i = 0; i < r.cells.x.size(); ++i) {
+    const bool cu = i < 40;
+    EXPECT_LE(std::abs(r.cells.u[i]), 1e-9) << "cell " << i;
+    EXPECT_NEAR(r.cells.p[i], cu ? 1e9 : 0.98e9, 1e-10 * 1e9) << "cell " << i;
+    EXPECT_NEAR(r.cells.s[i], cu ? -3e7 : -5e7, 1e-10 * 1e9) << "cell " << i;
+    EXPECT_NEAR(r.cells.sigma[i], -1.03e9, 1e-12 * 1.03e9) << "cell " << i;
+  }
+  EXPECT_LE(max_abs(r.node_u), 1e-9);
+}
+
+double mirror_defect(const std::string& solver, const std::string& reconstruction) {
+  // impact-plastic (Cu at 60 m/s onto Al) mapped by x -> L - x, u -> -u, then u -> u + 60 m/s is
+  // impact-plastic-mirror (Al at 60 m/s onto Cu; NOTES item 6). Cell i of one is cell N-1-i of
+  // the other. The boundaries differ only where nothing happens before t_end (a free surface at
+  // sigma = -1e-12 Pa against a piston moving with the material). Returns the worst difference
+  // relative to each field's range over rho, p, s_xx, u and x.
+  const std::vector<std::string> sets{"scheme.riemann=" + solver, "scheme.reconstruction=" + reconstruction,
+                                      reconstruction == "first-order" ? "scheme.time=euler" : "scheme.time=ssprk3"};
+  const RunResult a = run(test::load_scene("impact-plastic", {sets[0], sets[1], sets[2]}, 200));
+  const RunResult b = run(test::load_scene("impact-plastic-mirror", {sets[0], sets[1], sets[2]}, 200));
+  EXPECT_EQ(a.steps, b.steps);
+  const std::size_t n = a.cells.x.size();
+  const double L = 0.05, shift = 60.0;
+  double worst = 0.0;
+  const auto compare = [&](const std::vector<double>& qa, const std::vector<double>& qb, double sign, double offset) {
+    const double scale = std::max(max_abs(qa), max_abs(qb));
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(qb[n - 1 - i] - (offset + sign * qa[i])) / scale);
+  };
+  compare(a.cells.rho, b.cells.rho, 1.0, 0.0);
+  compare(a.cells.p, b.cells.p, 1.0, 0.0);
+  compare(a.cells.s, b.cells.s, 1.0, 0.0);
+  compare(a.cells.u, b.cells.u, -1.0, shift);
+  compare(a.cells.x, b.cells.x, -1.0, L + shift * a.t);
+  std::printf("mirror %s %s: worst relative difference %.3g\n", solver.c_str(), reconstruction.c_str(), worst);
+  return worst;
+}
+
+TEST_P(Solvers, ImpactPlasticMirrorIsTheMirrorAndGalileanImageAtFirstOrder) {
+  // First order: round-off. Measured 2.6e-11 (MHLLCEP), 3.1e-11 (HLLCE) of the ranges; bound 1e-10.
+  const double worst = mirror_defect(GetParam(), "first-order");
+  RecordProperty("worst_relative", std::to_string(worst));
+  EXPECT_LE(worst, 1e-10);
+}
+
+TEST_P(Solvers, ImpactPlasticMirrorWithWeno3IsCloseButNotRoundOff) {
+  // KNOWN SHORTFALL (issue 4 asks for round-off): with WENO3 the two runs differ by a measured
+  // 1.1e-6 (MHLLCEP) / 1.35e-5 (HLLCE) of the field ranges, at the elastic precursors (cells
+  // behind the fronts at the yield surface), in both characteristic and primitive variables,
+  // while first order is round-off. Not yet explained; the bound below (1e-4) records the
+  // present state so that any regression shows, and the report lists it as open.
+  const double worst = mirror_defect(GetParam(), "weno3");
+  RecordProperty("worst_relative", std::to_string(worst));
+  EXPECT_LE(worst, 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scheme, Solvers, ::testing::Values("mhllcep", "hllce"));
+
+}  // namespace
+}  // namespace ep1d::scheme
