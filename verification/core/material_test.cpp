@@ -2,32 +2,23 @@
 #include <gtest/gtest.h>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d_test.hpp"
 #include "ep1d/core/material.hpp"
 
 namespace ep1d {
 namespace {
 
-template <class F>
-std::string input_error_path(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.path();
-  }
-  return "(no error)";
-}
-
 TEST(Material, FactoriesRejectUnphysicalParameters) {
-  EXPECT_EQ(input_error_path([] { (void)make_mie_gruneisen(0.0, 3940, 2, 1.49); }), "eos.rho0");
-  EXPECT_EQ(input_error_path([] { (void)make_mie_gruneisen(8930, -1, 2, 1.49); }), "eos.a0");
-  EXPECT_EQ(input_error_path([] { (void)make_mie_gruneisen(8930, 3940, 0, 1.49); }), "eos.gamma0");
-  EXPECT_EQ(input_error_path([] { (void)make_mie_gruneisen(8930, 3940, 2, -1); }), "eos.s");
-  EXPECT_EQ(input_error_path([] { (void)make_ideal_gas(1.0); }), "eos.gamma");
-  EXPECT_EQ(input_error_path([] { (void)make_stiffened_gas(4.4, -1.0); }), "eos.p_inf");
-  EXPECT_EQ(input_error_path([] { (void)make_strength(-1.0, 0.0, "m"); }), "m.shear_modulus");
-  EXPECT_EQ(input_error_path([] { (void)make_strength(1e10, -1.0, "m"); }), "m.yield_strength");
-  EXPECT_EQ(input_error_path([] { (void)make_strength(0.0, 1e8, "m"); }), "m.yield_strength");
-  EXPECT_EQ(input_error_path([] { (void)make_mie_gruneisen(std::nan(""), 3940, 2, 1.49); }), "eos.rho0");
+  EXPECT_EQ(test::input_error_path([] { (void)make_mie_gruneisen(0.0, 3940, 2, 1.49); }), "eos.rho0");
+  EXPECT_EQ(test::input_error_path([] { (void)make_mie_gruneisen(8930, -1, 2, 1.49); }), "eos.a0");
+  EXPECT_EQ(test::input_error_path([] { (void)make_mie_gruneisen(8930, 3940, 0, 1.49); }), "eos.gamma0");
+  EXPECT_EQ(test::input_error_path([] { (void)make_mie_gruneisen(8930, 3940, 2, -1); }), "eos.s");
+  EXPECT_EQ(test::input_error_path([] { (void)make_ideal_gas(1.0); }), "eos.gamma");
+  EXPECT_EQ(test::input_error_path([] { (void)make_stiffened_gas(4.4, -1.0); }), "eos.p_inf");
+  EXPECT_EQ(test::input_error_path([] { (void)make_strength(-1.0, 0.0, "m"); }), "m.shear_modulus");
+  EXPECT_EQ(test::input_error_path([] { (void)make_strength(1e10, -1.0, "m"); }), "m.yield_strength");
+  EXPECT_EQ(test::input_error_path([] { (void)make_strength(0.0, 1e8, "m"); }), "m.yield_strength");
+  EXPECT_EQ(test::input_error_path([] { (void)make_mie_gruneisen(std::nan(""), 3940, 2, 1.49); }), "eos.rho0");
 }
 
 TEST(Material, BuiltinsCarryTheNotesParameters) {
@@ -47,7 +38,7 @@ TEST(Material, BuiltinsCarryTheNotesParameters) {
   EXPECT_EQ(al_eos.hugoniot_slope, 1.338);
   EXPECT_EQ(al.shear_modulus(), 2.76e10);
   EXPECT_EQ(al.yield_strength(), 3e8);
-  EXPECT_EQ(input_error_path([] { (void)builtin_material("unobtainium"); }), "material");
+  EXPECT_EQ(test::input_error_path([] { (void)builtin_material("unobtainium"); }), "material");
 }
 
 }  // namespace

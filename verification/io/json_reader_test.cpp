@@ -6,39 +6,30 @@
 #include <fstream>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d_test.hpp"
 #include "ep1d/io/json_reader.hpp"
 
 namespace ep1d::io {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(JsonReader, UnknownKeysAreErrorsNamingThePath) {
   const Json j = Json::parse(R"({"a": 1, "b": 2})");
   ObjectReader r(j, "top");
   (void)r.number("a");
-  EXPECT_EQ(error_of([&] { r.finish(); }).rfind("top.b: unknown key", 0), 0u);
+  EXPECT_EQ(test::input_error_message([&] { r.finish(); }).rfind("top.b: unknown key", 0), 0u);
 }
 
 TEST(JsonReader, MissingAndMistypedFields) {
   const Json j = Json::parse(R"({"a": "x", "t": true})");
   ObjectReader r(j, "m");
-  EXPECT_EQ(error_of([&] { (void)r.number("zz"); }), "m.zz: missing required field");
-  EXPECT_EQ(error_of([&] { (void)r.number("a"); }), "m.a: expected a number, got a string \"x\"");
-  EXPECT_EQ(error_of([&] { (void)r.number("t"); }), "m.t: expected a number, got a boolean");
-  EXPECT_EQ(error_of([] { ObjectReader(Json::array(), "m"); }), "m: expected an object, got an array");
+  EXPECT_EQ(test::input_error_message([&] { (void)r.number("zz"); }), "m.zz: missing required field");
+  EXPECT_EQ(test::input_error_message([&] { (void)r.number("a"); }), "m.a: expected a number, got a string \"x\"");
+  EXPECT_EQ(test::input_error_message([&] { (void)r.number("t"); }), "m.t: expected a number, got a boolean");
+  EXPECT_EQ(test::input_error_message([] { ObjectReader(Json::array(), "m"); }), "m: expected an object, got an array");
 }
 
 TEST(JsonReader, MalformedJsonIsAnInputError) {
-  EXPECT_NE(error_of([] { (void)parse_json_text("{\"a\": ", "--left"); }).find("--left: malformed JSON"),
+  EXPECT_NE(test::input_error_message([] { (void)parse_json_text("{\"a\": ", "--left"); }).find("--left: malformed JSON"),
             std::string::npos);
 }
 
@@ -54,7 +45,7 @@ TEST(JsonReader, AtomicWriteLeavesNoTemporaryFile) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1u);  // no temporary left behind
-  EXPECT_NE(error_of([&] { write_file_atomic((dir / "missing" / "x.json").string(), "{}"); }), "(no error)");
+  EXPECT_NE(test::input_error_message([&] { write_file_atomic((dir / "missing" / "x.json").string(), "{}"); }), "(no error)");
   fs::remove_all(dir);
 }
 

@@ -2,20 +2,11 @@
 #include <gtest/gtest.h>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d_test.hpp"
 #include "ep1d/io/model_json.hpp"
 
 namespace ep1d::io {
 namespace {
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(ModelJson, InlineMaterialsOfEveryEosType) {
   const Material mg = parse_material(
@@ -31,18 +22,18 @@ TEST(ModelJson, InlineMaterialsOfEveryEosType) {
 }
 
 TEST(ModelJson, MaterialErrorsNameTheField) {
-  EXPECT_EQ(error_of([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.0}})"), "materials.x"); }),
+  EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.0}})"), "materials.x"); }),
             "materials.x.eos.gamma: expected a finite number > 1, got 1");
-  EXPECT_EQ(error_of([] { (void)parse_material(Json::parse(R"({"eos": {"type": "van-der-waals"}})"), "m"); }),
+  EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "van-der-waals"}})"), "m"); }),
             "m.eos.type: unknown EOS type \"van-der-waals\"; expected \"mie-gruneisen\", \"ideal-gas\", \"stiffened-gas\"");
-  EXPECT_EQ(error_of([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4, "cv": 1}})"), "m"); }).rfind("m.eos.cv: unknown key", 0), 0u);
-  EXPECT_EQ(error_of([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4}, "shear_modulus": -1})"), "m"); }),
+  EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4, "cv": 1}})"), "m"); }).rfind("m.eos.cv: unknown key", 0), 0u);
+  EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4}, "shear_modulus": -1})"), "m"); }),
             "m.shear_modulus: expected a finite number >= 0, got -1");
-  EXPECT_EQ(error_of([] { (void)parse_material(Json::parse(R"({})"), "m"); }), "m.eos: missing required field");
+  EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({})"), "m"); }), "m.eos: missing required field");
 }
 
 TEST(ModelJson, StateValidation) {
-  const auto err = [](const char* text) { return error_of([&] { (void)parse_state(Json::parse(text), "left"); }); };
+  const auto err = [](const char* text) { return test::input_error_message([&] { (void)parse_state(Json::parse(text), "left"); }); };
   EXPECT_EQ(err(R"({"rho": 8930, "u": 0, "p": 1e5, "s_xx": 0, "material": "copper"})"), "(no error)");
   EXPECT_EQ(err(R"({"rho": -1, "u": 0, "p": 1e5, "s_xx": 0, "material": "copper"})"), "left.rho: expected a finite density > 0, got -1");
   EXPECT_EQ(err(R"({"rho": 8930, "p": 1e5, "s_xx": 0, "material": "copper"})"), "left.u: missing required field");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ep1d/core/error.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/core/strength.hpp"
@@ -20,6 +21,28 @@ inline constexpr double kEps = 2.220446049250313e-16;  // DBL_EPSILON
 [[nodiscard]] inline double rel_diff(double a, double b, double scale = 0.0) {
   const double d = std::fmax(std::fmax(std::abs(a), std::abs(b)), scale);
   return d == 0.0 ? 0.0 : std::abs(a - b) / d;
+}
+
+/// The message of the InputError that f() throws ("(no error)" when it throws none).
+template <class F>
+std::string input_error_message(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+/// The JSON path of the InputError that f() throws ("(no error)" when it throws none).
+template <class F>
+std::string input_error_path(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.path();
+  }
+  return "(no error)";
 }
 
 /// Which yield regime a random state is drawn from.

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/harness/study.hpp"
 #include "ep1d/io/model_json.hpp"
@@ -48,33 +49,6 @@ std::string num(double v, int digits = 7) {
 }
 
 void progress(const std::string& what) { std::cerr << "ep1d report: " << what << "\n"; }
-
-/// Runs independent jobs on `threads` threads; rethrows the first failure after joining.
-void parallel(std::vector<std::function<void()>>& jobs, unsigned threads) {
-  std::vector<std::exception_ptr> errors(jobs.size());
-  std::size_t next = 0;
-  std::mutex m;
-  auto worker = [&] {
-    for (;;) {
-      std::size_t k;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next == jobs.size()) return;
-        k = next++;
-      }
-      try {
-        jobs[k]();
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
 
 void write(const fs::path& p, const std::string& text) { io::write_file_atomic(p.string(), text); }
 
@@ -322,7 +296,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   progress(std::to_string(jobs.size()) + " independent runs and studies on " + std::to_string(spec.threads) + " threads");
   // The most expensive first (the N = 8000 accuracy reference), so it does not start last.
   std::swap(jobs[0], jobs[2]);  // (each job writes its own result: only the start order changes)
-  parallel(jobs, spec.threads);
+  run_parallel(jobs, spec.threads);
 
   // ---- accuracy.md ----
   {

@@ -1,5 +1,7 @@
 #include "ep1d/harness/study.hpp"
 
+#include "ep1d/harness/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -21,35 +23,6 @@ scheme::Scene load_scene(const StudySpec& spec) {
   } catch (const InputError& e) {
     throw InputError(e.path(), spec.scene_file + ": " + e.what());
   }
-}
-
-/// Runs the jobs on up to `threads` threads (each job is an independent scheme run); the first
-/// exception is rethrown after all threads joined.
-template <class Job>
-void run_parallel(std::vector<Job>& jobs, unsigned threads) {
-  std::vector<std::exception_ptr> errors(jobs.size());
-  std::size_t next = 0;
-  std::mutex m;
-  const auto worker = [&] {
-    for (;;) {
-      std::size_t k;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next == jobs.size()) return;
-        k = next++;
-      }
-      try {
-        jobs[k]();
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
 }
 
 bool smooth(const scheme::Scene& s) {
