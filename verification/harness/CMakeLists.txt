@@ -31,3 +31,21 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
   "if(DEFINED ep1d_table51_tests_TESTS)\n  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000\")\nendif()\n")
 
+# ---- Goldens of every scene (golden/README.md) ----------------------------------------------------
+file(GLOB EP1D_SCENE_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/*.json)
+foreach(scene_file ${EP1D_SCENE_FILES})
+  get_filename_component(scene ${scene_file} NAME_WE)
+  ep1d_add_cli_test(golden.${scene}
+    COMMAND golden check --variants mhllcep,hllce,mhllcep-first-order,hllce-first-order ${scene}
+    LABELS golden TIMEOUT 120)
+endforeach()
+ep1d_add_cli_test(golden.reference.wilkins
+  COMMAND golden check --variants reference wilkins
+  LABELS golden slow TIMEOUT 900)
+# The approve/check/list round trip and the differ's failure path, in a scratch golden folder.
+ep1d_add_cli_test(golden.cli.missing-golden-fails
+  COMMAND golden check --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden-dir piston/mhllcep
+  LABELS golden cli WILL_FAIL)
+ep1d_add_cli_test(golden.cli.approve-needs-reason
+  COMMAND golden approve piston/mhllcep --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/scratch-golden --reason " "
+  LABELS golden cli WILL_FAIL)
