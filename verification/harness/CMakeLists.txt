@@ -26,10 +26,15 @@ ep1d_add_gtest(ep1d_table51_tests
   SOURCES table51_test.cpp
   LABELS convergence)
 target_compile_definitions(ep1d_table51_tests PRIVATE EP1D_STUDIES_DIR="${EP1D_STUDIES_DIR}")
-# Every Table 5.1 test needs the N = 2000 ladders; the finer-reference test skips when its ladder is absent.
+# Every Table 5.1 test needs the N = 2000 ladders; the finer-reference test needs the N = 8000 ladder
+# and is in the slow tier with it.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
-  "if(DEFINED ep1d_table51_tests_TESTS)\n  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000\")\nendif()\n")
+  "if(DEFINED ep1d_table51_tests_TESTS)\n"
+  "  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000\")\n"
+  "  set_tests_properties(Table51.ThirdOrderAgainstAFinerReference PROPERTIES\n"
+  "    FIXTURES_REQUIRED \"accuracy_primitive-8000\" LABELS \"convergence;slow\")\n"
+  "endif()\n")
 
 # ---- Goldens of every scene (golden/README.md) ----------------------------------------------------
 file(GLOB EP1D_SCENE_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/*.json)
