@@ -46,6 +46,9 @@ struct Command {
   int (*run)(std::span<const std::string> args);
 };
 
+/// A positive integer option value ("--cells 400"); anything else is an InputError naming the option.
+[[nodiscard]] std::size_t parse_count(const std::string& text, const std::string& option);
+
 /// All commands (commands.cpp). Each command lives in its own cmd_*.cpp.
 [[nodiscard]] std::span<const Command> commands();
 
@@ -57,5 +60,6 @@ int cmd_report(std::span<const std::string> args);
 int cmd_golden(std::span<const std::string> args);
 int cmd_converge(std::span<const std::string> args);
 int cmd_exact(std::span<const std::string> args);
+int cmd_compare(std::span<const std::string> args);
 
 }  // namespace ep1d::cli

@@ -25,18 +25,6 @@ constexpr std::array<OptionSpec, 8> kSpecs{{
     {"out", true, false, "JSON output file"},
 }};
 
-std::size_t parse_count(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  long long v = -1;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || v < 1) throw InputError(option, "expected a positive integer, got \"" + text + "\"");
-  return static_cast<std::size_t>(v);
-}
-
 }  // namespace
 
 int cmd_converge(std::span<const std::string> argv) {

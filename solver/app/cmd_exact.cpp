@@ -32,24 +32,14 @@ int cmd_exact(std::span<const std::string> argv) {
   try {
     scene = io::parse_scene(doc);
   } catch (const InputError& e) {
-    throw InputError(e.path(), file + ": " + e.what());
+    throw e.in_file(file);
   }
-  if (const auto cells = args.value("cells")) {
-    std::size_t used = 0;
-    long long v = -1;
-    try {
-      v = std::stoll(*cells, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != cells->size() || v < 1) throw InputError("--cells", "expected a positive integer, got \"" + *cells + "\"");
-    scheme::scale_cells(scene, static_cast<std::size_t>(v));
-  }
+  if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
   harness::ExactReference ref;
   try {
     ref = harness::exact_reference(scene);
   } catch (const InputError& e) {
-    throw InputError(e.path(), file + ": " + e.what());
+    throw e.in_file(file);
   }
   const harness::ExactOnMesh ex = harness::exact_on_mesh(ref, scene, scene.t_end);
   io::OrderedJson out;

@@ -53,7 +53,7 @@ harness::Tolerances read_tolerances(const std::string& golden_dir) {
   try {
     return harness::parse_tolerances(io::read_json_file(file), "");
   } catch (const InputError& e) {
-    throw InputError(e.path(), file + ": " + e.what());
+    throw e.in_file(file);
   }
 }
 

@@ -9,18 +9,6 @@
 namespace ep1d::cli {
 namespace {
 
-std::size_t parse_threads(const std::string& text) {
-  std::size_t used = 0;
-  long v = 0;
-  try {
-    v = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || v < 1) throw InputError("--threads", "expected a positive integer, got \"" + text + "\"");
-  return static_cast<std::size_t>(v);
-}
-
 constexpr std::array<OptionSpec, 5> kSpecs{{
     {"out-dir", true, false, "where to write the reports (default: reports)"},
     {"scenes-dir", true, false, "scene files (default: verification/scenes)"},
@@ -38,7 +26,7 @@ int cmd_report(std::span<const std::string> argv) {
   spec.scenes_dir = args.value("scenes-dir").value_or(spec.scenes_dir);
   spec.golden_dir = args.value("golden-dir").value_or(spec.golden_dir);
   spec.riemann_cases = args.value("cases").value_or(spec.riemann_cases);
-  if (const auto t = args.value("threads")) spec.threads = static_cast<unsigned>(parse_threads(*t));
+  if (const auto t = args.value("threads")) spec.threads = static_cast<unsigned>(parse_count(*t, "--threads"));
   const auto headline = harness::write_reports(spec);
   std::cout << "ep1d report: wrote " << spec.out_dir << "/ (index.md, accuracy.md, mhllcep-vs-hllce.md, work-precision.md)\n";
   for (const auto& h : headline) std::cout << "  " << h << "\n";

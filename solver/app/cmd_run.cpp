@@ -60,20 +60,9 @@ int cmd_run(std::span<const std::string> argv) {
   try {
     scene = io::parse_scene(doc);
   } catch (const InputError& e) {
-    throw InputError(e.path(), std::string(file) + ": " + e.what());
+    throw e.in_file(file);
   }
-  if (const auto cells = args.value("cells")) {
-    std::size_t n = 0;
-    try {
-      std::size_t used = 0;
-      const long long v = std::stoll(*cells, &used);
-      if (used != cells->size() || v < 1) throw std::invalid_argument("");
-      n = static_cast<std::size_t>(v);
-    } catch (const std::exception&) {
-      throw InputError("--cells", "expected a positive integer, got \"" + *cells + "\"");
-    }
-    scheme::scale_cells(scene, n);
-  }
+  if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
 
   scheme::RunControl control;
   std::optional<Progress> progress;

@@ -6,7 +6,7 @@
 namespace ep1d::cli {
 
 std::span<const Command> commands() {
-  static constexpr std::array<Command, 7> kCommands{{
+  static constexpr std::array<Command, 8> kCommands{{
       {"riemann", "solve Riemann problems (one, or a batch file of JSON lines)",
        "ep1d riemann --solver NAME [--wave-speeds NAME] --left STATE --right STATE\n"
        "ep1d riemann --solver NAME [--wave-speeds NAME] --batch FILE\n"
@@ -19,6 +19,9 @@ std::span<const Command> commands() {
        "ep1d converge SCENE.json --cells 50,100,200,400 [--reference exact | --reference-cells N | --reference-file F]\n"
        "              [--normalisation absolute|paper] [--set PATH=VALUE]... [--threads N] [--out FILE]",
        cmd_converge},
+      {"compare", "one scene, several Riemann solvers side by side: errors, interface sigma jump, cost",
+       "ep1d compare SCENE.json [--solvers mhllcep,hllce] [--cells N] [--set PATH=VALUE]... [--reference-file F]",
+       cmd_compare},
       {"golden", "check outputs against the approved goldens; approve (the only writer); list stale ones",
        "ep1d golden check [--golden-dir DIR] [--scenes-dir DIR] [--variants V,...] [ID|SCENE...]\n"
        "ep1d golden approve ID|SCENE... --reason \"...\" [--golden-dir DIR] [--scenes-dir DIR]\n"

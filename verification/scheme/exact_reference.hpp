@@ -11,6 +11,7 @@
 
 #include "ep1d/exact/exact.hpp"
 #include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/reference.hpp"
 #include "ep1d/scheme/run.hpp"
 #include "ep1d/scheme/scene.hpp"
 
@@ -23,19 +24,11 @@ struct ExactReference {
   [[nodiscard]] ThermoState sample(double xi) const { return solution.sample(xi); }
 };
 
-/// piston: a one-layer scene with a piston on the left; free: a one-layer scene with a free left
-/// surface and u = 0 (the release); otherwise the discontinuity between layers 0 and 1 (both
-/// constant). Throws std::logic_error for a scene of another shape.
+/// The scene's single wave-emitting event and its exact solution (harness/reference.hpp decides:
+/// a piston, an interface with a jump, or a stressed free surface; InputError otherwise).
 inline ExactReference exact_reference(const scheme::Scene& sc) {
-  const auto state0 = [&](std::size_t k) { return sc.layers.at(k).initial.at(sc.layers[k].x0); };
-  const auto& mat = [&](std::size_t k) -> const Material& { return sc.materials.at(sc.layers.at(k).material); };
-  if (sc.layers.size() == 1 && sc.left.kind == scheme::BoundaryKind::piston)
-    return {exact::solve_piston(state0(0), mat(0), exact::Side::right, sc.left.u), sc.layers[0].x0};
-  if (sc.layers.size() == 1 && sc.left.kind == scheme::BoundaryKind::free)
-    return {exact::solve_free_surface(state0(0), mat(0), exact::Side::right, 0.0), sc.layers[0].x0};
-  if (sc.layers.size() == 2)
-    return {exact::solve_exact(state0(0), state0(1), mat(0), mat(1)), sc.layers[0].x1};
-  throw std::logic_error("scene " + sc.name + " is not a Riemann problem");
+  harness::ExactReference h = harness::exact_reference(sc);
+  return {std::move(h.solution), h.x_event};
 }
 
 /// L1 errors of (rho, u, p, s_xx): sum |q - q_exact(x_i)| dx_i, x_i the Eulerian cell centres.

@@ -105,7 +105,26 @@ ExactReference exact_reference(const scheme::Scene& scene) {
   if (events.size() != 1)
     throw InputError("scene", "not a single Riemann problem: " + std::to_string(events.size()) +
                                   " wave-emitting events (interfaces with a jump, moving pistons/walls, stressed free surfaces)");
-  return std::move(events.front());
+  // The waves must stay inside the material until t_end: the outermost wave edges against the
+  // domain ends, which move with the (undisturbed) velocity next to them. An end at the event
+  // itself (a piston, a free surface) is the boundary of the half problem.
+  ExactReference& ref = events.front();
+  const double t = scene.t_end;
+  double lo = 0.0, hi = 0.0;
+  for (const auto& w : ref.solution.waves()) {
+    lo = std::min({lo, w.head, w.tail});
+    hi = std::max({hi, w.head, w.tail});
+  }
+  const double x0 = layers.front().x0, x1 = layers.back().x1;
+  const auto end_at = [&](double x) { return x + ref.solution.sample((x - ref.x_event) / t).u * t; };
+  const double scale = x1 - x0;
+  if (std::abs(ref.x_event - x0) > 1e-12 * scale && ref.x_event + lo * t < end_at(x0))
+    throw InputError("t_end", "the left-going waves of the " + ref.event + " reach the left end before t_end: "
+                              "not a Riemann problem at t_end (use a fine-mesh reference)");
+  if (std::abs(ref.x_event - x1) > 1e-12 * scale && ref.x_event + hi * t > end_at(x1))
+    throw InputError("t_end", "the right-going waves of the " + ref.event + " reach the right end before t_end: "
+                              "not a Riemann problem at t_end (use a fine-mesh reference)");
+  return std::move(ref);
 }
 
 Profile sample_exact(const ExactReference& ref, const Profile& run, double t) {

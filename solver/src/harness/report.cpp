@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/harness/compare.hpp"
 #include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/harness/study.hpp"
@@ -217,14 +218,6 @@ scheme::Scene load_scene(const std::string& file, const std::vector<std::string>
   scheme::Scene sc = io::parse_scene(doc);
   if (cells) scheme::scale_cells(sc, cells);
   return sc;
-}
-
-/// |sigma| jump between the two cells adjacent to each material interface (max over interfaces).
-double interface_sigma_jump(const scheme::RunResult& r) {
-  double jump = 0.0;
-  for (std::size_t i = 0; i + 1 < r.cells.material.size(); ++i)
-    if (r.cells.material[i] != r.cells.material[i + 1]) jump = std::max(jump, std::abs(r.cells.sigma[i] - r.cells.sigma[i + 1]));
-  return jump;
 }
 
 }  // namespace

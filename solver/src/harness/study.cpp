@@ -21,7 +21,7 @@ scheme::Scene load_scene(const StudySpec& spec) {
   try {
     return io::parse_scene(doc);
   } catch (const InputError& e) {
-    throw InputError(e.path(), spec.scene_file + ": " + e.what());
+    throw e.in_file(spec.scene_file);
   }
 }
 

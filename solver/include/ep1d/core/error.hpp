@@ -20,6 +20,13 @@ class InputError : public std::runtime_error {
   /// JSON path (or option name) of the offending field; empty when the whole input is at fault.
   const std::string& path() const noexcept { return path_; }
 
+  /// The same error, its message prefixed with the file it came from ("scene.json: layers[0].x: ...").
+  [[nodiscard]] InputError in_file(const std::string& file) const {
+    InputError e("", file + ": " + what());
+    e.path_ = path_;
+    return e;
+  }
+
  private:
   std::string path_;
 };

@@ -5,7 +5,8 @@
 // interface between layers whose states or materials differ (a Riemann problem), a piston or wall
 // moving relative to the adjacent state (the imposed-velocity half problem), or a free boundary
 // next to a stressed state (|sigma| > 1 Pa: the free-surface half problem). Every other boundary
-// must stay quiet until t_end (the scene's responsibility: NOTES section 5). The exact solution is
+// must stay quiet until t_end, and the waves must not reach the ends of the material by t_end
+// (checked: Wilkins to 5 us is not Riemann-type, Wilkins to 0.5 us is). The exact solution is
 // sampled at the Eulerian cell centres at t: xi = (x - x_event) / t.
 //
 // Fine-mesh reference. The Lagrangian mass coordinate m(x) = integral of rho dx is the natural
