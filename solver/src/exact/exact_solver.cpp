@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -20,14 +22,6 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
-
-/// toms748 stopping rule for the outer root: the bracket is below sigma_rel times the stress scale.
-struct SigmaTolerance {
-  double floor;
-  bool operator()(double a, double b) const noexcept {
-    return std::abs(a - b) <= Tolerances::sigma_rel * std::fmax(std::fmax(std::abs(a), std::abs(b)), floor);
-  }
-};
 
 template <LinearEos E>
 SideModel side_model(const Medium<E>& m, const ThermoState& k) {
@@ -47,17 +41,26 @@ ThermoState initial_state(const Medium<E>& m, const State& w, Side side) {
   return k;
 }
 
-/// u behind the side's wave(s) at sigma; nullopt beyond the tension end of the curve.
+/// One side's curve followed in sigma by the outer iteration: the last point, for the warm start of
+/// the next inner Newton (rho predicted to first order from d rho / d sigma).
 template <LinearEos E>
-std::optional<double> u_of_sigma(const SideCurve<E>& c, double sigma) {
-  const auto rho = c.invert_sigma(sigma);
-  if (!rho) return std::nullopt;
-  const double u = c.at(*rho).w.u;
-  if (!std::isfinite(u))
-    throw PhysicsError(std::string("exact solver, ") + side_name(c.side()) +
-                       " side: the rarefaction reaches c^2 <= 0 (at rho = " + fmt(*rho) + ")");
-  return u;
-}
+struct Follower {
+  const SideCurve<E>& c;
+  double sigma = std::numeric_limits<double>::quiet_NaN();
+  SigmaPoint last{0.0, 0.0, 0.0, 0.0};
+  /// u and du/dsigma behind the side's wave(s) at sigma; nullopt beyond the tension end of the curve.
+  std::optional<SigmaPoint> operator()(double s) {
+    const double guess = std::isfinite(sigma) ? last.rho + (s - sigma) * last.drho_dsigma : 0.0;
+    const auto p = c.at_sigma(s, guess);
+    if (!p) return std::nullopt;
+    if (!std::isfinite(p->u))
+      throw PhysicsError(std::string("exact solver, ") + side_name(c.side()) +
+                         " side: the rarefaction reaches c^2 <= 0 (at rho = " + fmt(p->rho) + ")");
+    sigma = s;
+    last = *p;
+    return p;
+  }
+};
 
 /// Acoustic impedance rho c of a state (elastic c).
 template <LinearEos E>
@@ -65,73 +68,46 @@ double impedance(const Medium<E>& m, const ThermoState& k) {
   return k.rho * std::sqrt(sound_speed2(m, k.rho, k.e, k.s, false));
 }
 
-/// Step 2 (the outer root): G(sigma) increasing, nullopt beyond the tension end; `cap()` returns the
-/// largest reachable sigma. Brackets from the acoustic guess sigma0 by geometric expansion, then toms748.
-template <class G, class Cap>
-double root_in_sigma(G&& g, Cap&& cap, double sigma0, double width, double floor, const char* cavitation) {
-  std::optional<double> g0 = g(sigma0);
-  double lo, hi, glo, ghi;
-  if (g0 && *g0 == 0.0) return sigma0;
-  if (g0 && *g0 > 0.0) {
-    hi = sigma0;
-    ghi = *g0;
-    double d = width;
-    for (int i = 0;; ++i) {
-      lo = sigma0 - d;
-      glo = *g(lo);  // compression is always reachable (or throws at the EOS limit)
-      if (glo <= 0.0) break;
-      hi = lo;
-      ghi = glo;
-      d *= 4.0;
-      if (i > 200) throw PhysicsError("exact solver: no bracket for sigma* in compression");
-    }
-  } else {
-    double d = width;
-    if (g0) {
-      lo = sigma0;
-      glo = *g0;
-    } else {
-      lo = std::nan("");
-      glo = std::nan("");
-    }
-    for (int i = 0;; ++i) {
-      hi = sigma0 + d;
-      std::optional<double> gh = g0 ? g(hi) : std::optional<double>{};
-      if (!gh) {
-        // beyond a side's tension end: the largest reachable sigma decides (cavitation or a bracket)
-        const double sc = cap();
-        if (g0 && !(sc > lo)) throw PhysicsError(cavitation);
-        hi = sc;
-        gh = g(hi);
-        if (!gh || *gh < 0.0) throw PhysicsError(cavitation);
-        if (!g0) {
-          // sigma0 itself was unreachable: search down from the cap for a lower bracket
-          double dd = width;
-          for (int k = 0;; ++k) {
-            lo = hi - dd;
-            glo = *g(lo);
-            if (glo <= 0.0) break;
-            dd *= 4.0;
-            if (k > 200) throw PhysicsError("exact solver: no bracket for sigma*");
-          }
-        }
-        ghi = *gh;
-        break;
-      }
-      ghi = *gh;
-      if (ghi >= 0.0) break;
-      lo = hi;
-      glo = ghi;
-      d *= 4.0;
-      if (i > 200) throw PhysicsError(cavitation);
-    }
-  }
-  const auto f = [&](double s) {
-    const auto v = g(s);
-    if (!v) throw PhysicsError("exact solver: sigma left the reachable range inside the bracket");
-    return *v;
+/// Step 2 (the outer root): G(sigma) is increasing; g(s) returns {G, dG/dsigma} (the sides' analytic
+/// du/dsigma), nullopt beyond a side's tension end; `reachable` is a sigma both curves reach.
+/// Newton from the acoustic guess sigma0, safeguarded by the bracket it accumulates (bisection when a
+/// step leaves it; expansion by `width` x 4^k while one end is open); stops when the step is below
+/// Tolerances::sigma_step of max(|sigma|, floor). An unreachable sigma is an upper end of the bracket;
+/// if the bracket closes on the tension end with G < 0 the sides separate: cavitation.
+template <class Fn>
+double root_in_sigma(Fn&& g, double reachable, double sigma0, double width, double floor, const char* cavitation) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double lo = -inf, hi = inf, x = sigma0;
+  const auto closed = [&] {
+    return std::isfinite(lo) && std::isfinite(hi) &&
+           hi - lo <= Tolerances::sigma_step * std::fmax(std::fmax(std::abs(lo), std::abs(hi)), floor);
   };
-  return bracketed_root(f, lo, hi, glo, ghi, SigmaTolerance{floor}, "sigma* at the contact");
+  for (std::uintmax_t it = 0; it < Tolerances::max_iter; ++it) {
+    const auto r = g(x);
+    if (!r) {
+      hi = std::fmin(hi, x);
+      if (closed()) throw PhysicsError(cavitation);
+      x = std::isfinite(lo) ? 0.5 * (lo + hi) : std::fmin(reachable, hi - width);
+      continue;
+    }
+    const double G = r->first, dG = r->second;
+    if (G == 0.0) return x;
+    if (G < 0.0) lo = x;
+    else hi = std::fmin(hi, x);
+    double next = x - G / dG;
+    if (std::abs(next - x) <= Tolerances::sigma_step * std::fmax(std::abs(x), floor)) return next;
+    if (!(next > lo && next < hi)) {
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        next = 0.5 * (lo + hi);
+      } else {
+        next = G < 0.0 ? x + width : x - width;
+        width *= 4.0;
+      }
+    }
+    if (closed()) return 0.5 * (lo + hi);
+    x = next;
+  }
+  throw PhysicsError("exact solver: no convergence (sigma* at the contact)");
 }
 
 template <LinearEos E>
@@ -157,25 +133,25 @@ ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, c
   const double width = std::fmax(std::fmax(std::abs(sigma0 - kl.sigma()), std::abs(sigma0 - kr.sigma())),
                                  1e-6 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma()))) + 1e-300);
   const double floor = 1e-3 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma())));
-  const auto g = [&](double s) -> std::optional<double> {
-    const auto ul = u_of_sigma(cl, s);
-    if (!ul) return std::nullopt;
-    const auto ur = u_of_sigma(cr, s);
-    if (!ur) return std::nullopt;
-    return *ul - *ur;
+  Follower<EL> fl{cl};
+  Follower<ER> fr{cr};
+  const auto g = [&](double s) -> std::optional<std::pair<double, double>> {
+    const auto pl = fl(s);
+    if (!pl) return std::nullopt;
+    const auto pr = fr(s);
+    if (!pr) return std::nullopt;
+    return std::pair{pl->u - pr->u, pl->du_dsigma - pr->du_dsigma};
   };
-  const auto cap = [&] {
-    const auto tl = cl.tension_limit();
-    const auto tr = cr.tension_limit();
-    return std::fmin(tl.second, tr.second);
-  };
-  const double sigma = root_in_sigma(g, cap, sigma0, width, floor,
+  const double sigma = root_in_sigma(g, std::fmin(kl.sigma(), kr.sigma()), sigma0, width, floor,
                                      "exact solver: cavitation: the materials separate (no star state with "
                                      "u_L* = u_R* before the tension end of the wave curves: c^2 -> 0 or vacuum)");
 
   // Step 3: the star states and the waves.
-  const CurvePoint pl = cl.at(*cl.invert_sigma(sigma));
-  const CurvePoint pr = cr.at(*cr.invert_sigma(sigma));
+  const auto sl = fl(sigma);
+  const auto sr = fr(sigma);
+  if (!sl || !sr) throw PhysicsError("exact solver: sigma* left the reachable range of a wave curve");
+  const CurvePoint pl = cl.at(sl->rho);
+  const CurvePoint pr = cr.at(sr->rho);
   ExactSolution out;
   out.sigma_star = sigma;
   out.u_star = 0.5 * (pl.w.u + pr.w.u);
@@ -206,13 +182,13 @@ ExactSolution solve_half(const State& w, const Medium<E>& m, Side side, bool imp
     const double amp = z * std::abs(value - k.u);
     const double width = std::fmax(std::abs(s0 - k.sigma()), 1e-6 * std::fmax(amp, std::abs(k.sigma())) + 1e-300);
     const double floor = 1e-3 * std::fmax(amp, std::abs(k.sigma()));
-    const auto g = [&](double s) -> std::optional<double> {
-      const auto u = u_of_sigma(c, s);
-      if (!u) return std::nullopt;
-      return side == Side::left ? *u - value : value - *u;
+    Follower<E> f{c};
+    const auto g = [&](double s) -> std::optional<std::pair<double, double>> {
+      const auto p = f(s);
+      if (!p) return std::nullopt;
+      return side == Side::left ? std::pair{p->u - value, p->du_dsigma} : std::pair{value - p->u, -p->du_dsigma};
     };
-    const auto cap = [&] { return c.tension_limit().second; };
-    sigma = root_in_sigma(g, cap, s0, width, floor,
+    sigma = root_in_sigma(g, k.sigma(), s0, width, floor,
                           "exact solver: cavitation: the material cannot follow the piston (tension end of the "
                           "wave curve reached)");
   } else {

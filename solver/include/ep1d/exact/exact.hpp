@@ -8,12 +8,15 @@
 // Method. Each side's wave curve is parametrised by the density behind its wave(s); along it sigma is
 // strictly decreasing in rho, u is monotone (left: increasing in sigma, right: decreasing). The
 // contact conditions u_L(rho_L*) = u_R(rho_R*), sigma_L = sigma_R are solved as ONE scalar equation in
-// sigma*:  G(sigma) = u_L(rho_L(sigma)) - u_R(rho_R(sigma)) = 0, G increasing, each rho_K(sigma) by a
-// bracketed inversion of the side's monotone sigma(rho). Sigma is the natural unknown: it is the
-// quantity shared by both sides, it makes the free-surface half problem a single inversion and the
-// piston a root of the same form, and each side's inversion only needs sigma(rho), which on a fan
-// costs one quadrature (u is needed once per outer iterate). Roots: Boost.Math toms748_solve with the
-// tolerances and iteration limits of exact::Tolerances; failures are PhysicsError.
+// sigma*:  G(sigma) = u_L(rho_L(sigma)) - u_R(rho_R(sigma)) = 0, G increasing. Sigma is the natural
+// unknown: it is the quantity shared by both sides, it makes the free-surface half problem a single
+// inversion and the piston a root of the same form.
+// Cost (the harness calls this per face for the exact-shock speeds): the outer root is Newton in sigma
+// from the acoustic guess with the analytic G' = du_L/dsigma - du_R/dsigma, safeguarded by the bracket
+// it accumulates; each side's rho(sigma) is Newton on rho with the analytic slope of its piece (the
+// closed-form Hugoniot's derivative, or d sigma/d rho = -c^2 on a fan), warm-started from the previous
+// outer iterate; fans are Chebyshev panels built once per side (wave_curve.hpp, FanCurve), so a fan
+// point costs one barycentric interpolation, not a quadrature. Tolerances: exact::Tolerances.
 //
 // Errors, not garbage: cavitation (the sides separate even at the tension end of both curves),
 // c^2 <= 0, the EOS / Hugoniot compression limit, or non-convergence throw ep1d::PhysicsError
@@ -63,7 +66,7 @@ class ExactSolution {
   [[nodiscard]] const SideModel& model(Side s) const noexcept { return s == Side::left ? left_ : right_; }
 
   /// The self-similar solution at xi = x/t. Inside a fan the state solves u -+ c = xi (a root on the
-  /// fan's density, each evaluation one nested quadrature). On the empty side of a half problem the
+  /// fan's density, each evaluation one nested Gauss-Kronrod quadrature: sampling is not the hot path). On the empty side of a half problem the
   /// boundary state (the material's star state) is returned.
   [[nodiscard]] ThermoState sample(double xi) const;
 

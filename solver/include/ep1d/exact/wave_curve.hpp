@@ -36,9 +36,12 @@
 // The e-equation is linear: with phi(y) = int_0^y B/rho dy' (closed form because every EOS here has
 // B affine in rho, B = B0 + B1 rho: phi = B0 (1/rho_K - 1/rho) + B1 ln(rho/rho_K)),
 //   e(y) = exp(phi(y)) [ e_K + int_0^y exp(-phi) (A - s)/rho dy' ],
-// evaluated by Gauss-Kronrod quadrature; u(y) = u_K + sign int_0^y c dy' by a second (nested)
-// quadrature. The log variable keeps the integrands smooth even for the near-vacuum fans of the
+// and u(y) = u_K + sign int_0^y c dy'. The wave curves (SideCurve) evaluate both on Chebyshev-Lobatto
+// panels (FanCurve: 17 nodes, spectral integration, a-posteriori tail test, built lazily once per
+// side); sampling inside a fan (ExactSolution::sample) uses the independent composite Gauss-Kronrod
+// Fan below. The log variable keeps the integrands smooth even for the near-vacuum fans of the
 // Euler tests. c^2 = a^2 - B s/rho^2 (+ 4 mu/(3 rho) on the elastic branch), (3.5) / NOTES 1.
+// Along a fan d sigma/d rho = -c^2 and du/d rho = sign c/rho (the slopes of the Newton iterations).
 #pragma once
 
 #include <algorithm>
@@ -117,6 +120,14 @@ struct Tolerances {
   static constexpr double quad_tol = 1e-10;
   static constexpr unsigned quad_max_panels = 64;   ///< panel doubling limit of the composite quadrature
   static constexpr double min_density_ratio = 1e-9; ///< tension end of a curve (vacuum for a gas)
+  // The fast path (Newton with analytic slopes; fans on Chebyshev panels):
+  static constexpr double rho_step = 4.0 * std::numeric_limits<double>::epsilon();  ///< inner Newton stops at |d rho| <= 4 ulp
+  static constexpr double sigma_step = 4.0 * std::numeric_limits<double>::epsilon(); ///< outer Newton stops at |d sigma| <= 4 ulp of the stress scale
+  /// Fan panels: the three highest Chebyshev coefficients of each integrand below 16 eps of its scale
+  /// (the integrand's own round-off is ~eps of that scale, and the quadrature error is far below the tail).
+  static constexpr double cheb_tail = 16.0 * std::numeric_limits<double>::epsilon();
+  static constexpr unsigned fan_max_panels = 32;    ///< panels per fan curve (a doubling sequence reaches y = -20 in < 10)
+  static constexpr double fan_max_panel = 4.0;      ///< longest panel in y = ln(rho/rho_a)
 };
 
 using GaussKronrod = boost::math::quadrature::gauss_kronrod<double, 15>;
@@ -241,11 +252,280 @@ struct Fan {
   static constexpr double kNaNd = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Step 1' (derivatives of the closed-form Hugoniot, for Newton): d sigma / d rho and d u / d rho of
+/// hugoniot(m, a, rho, s_b(rho), sign), s_b' = ds_b. With tau' = 1/rho^2, e = N/D (the Hugoniot),
+///   N' = -tau' (sigma_a + s_b - A)/2 - tau (s_b' - A')/2,  D' = -(tau' B + tau B')/2,  e' = (N' - e D')/D,
+///   sigma' = s_b' - (A' + B' e + B e'),  Delta = sigma_a - sigma,  m^2 = Delta/tau,
+///   u' = sign (Delta'/(2 m) + m tau'/2)   (the acoustic limit sign c_a/rho_a as rho -> rho_a).
+struct JumpSlope {
+  double dsigma;  ///< d sigma / d rho (< 0)
+  double du;      ///< d u / d rho
+};
+template <LinearEos E>
+[[nodiscard]] inline JumpSlope hugoniot_slope(const Medium<E>& m, const ThermoState& a, const Jump& j, double ds_b,
+                                              double sign) noexcept {
+  const double rho = j.b.rho;
+  const double tau = 1.0 / a.rho - 1.0 / rho, dtau = 1.0 / (rho * rho);
+  const LinearInE l = m.eos.linear(rho);
+  const double D = 1.0 - 0.5 * tau * l.B;
+  const double dN = -0.5 * dtau * (a.sigma() + j.b.s - l.A) - 0.5 * tau * (ds_b - l.dA_drho);
+  const double dD = -0.5 * (dtau * l.B + tau * l.dB_drho);
+  const double de = (dN - j.b.e * dD) / D;
+  const double dsigma = ds_b - (l.dA_drho + l.dB_drho * j.b.e + l.B * de);
+  const double mf = j.mass_flux;
+  const double du = mf > 0.0 ? sign * (-dsigma / (2.0 * mf) + 0.5 * mf * dtau) : sign * std::sqrt(std::fmax(-dsigma, 0.0)) / rho;
+  return {dsigma, du};
+}
+
+/// The fixed-order rule of the fan curves: Chebyshev-Lobatto points x_j = cos(j pi / n), j = 0..n, on
+/// [-1, 1]; the spectral integration matrix Q (int_{x_j}^{1} p = sum_k Q_jk p(x_k), exact for degree
+/// <= n), the barycentric weights, and the rows of the discrete cosine transform that give the three
+/// highest Chebyshev coefficients (the a-posteriori tail test). Built once (thread-safe static), in
+/// long double.
+struct ChebRule {
+  static constexpr int n = 16;
+  std::array<double, n + 1> x{}, w{};
+  std::array<std::array<double, n + 1>, n + 1> Q{};
+  std::array<std::array<double, n + 1>, 3> tail{};  ///< rows m = n - 2, n - 1, n of the DCT-I
+  ChebRule() {
+    using L = long double;
+    const L pi = 3.141592653589793238462643383279502884L;
+    const auto T = [&](int k, int j) { return std::cos(static_cast<L>(k) * static_cast<L>(j) * pi / n); };
+    for (int j = 0; j <= n; ++j) {
+      x[j] = static_cast<double>(T(1, j));
+      w[j] = (j % 2 ? -1.0 : 1.0) * (j == 0 || j == n ? 0.5 : 1.0);
+    }
+    x[n / 2] = 0.0;
+    // antiderivative F_m with F_m' = T_m:  F_0 = T_1, F_1 = T_2 / 4, F_m = T_{m+1}/(2(m+1)) - T_{m-1}/(2(m-1))
+    const auto F = [&](int m, int j) -> L {
+      if (m == 0) return T(1, j);
+      if (m == 1) return T(2, j) / 4;
+      return T(m + 1, j) / (2 * (m + 1)) - T(m - 1, j) / (2 * (m - 1));
+    };
+    const auto F1 = [&](int m) -> L {  // F_m(1)
+      if (m == 0) return 1;
+      if (m == 1) return L(1) / 4;
+      return L(1) / (2 * (m + 1)) - L(1) / (2 * (m - 1));
+    };
+    for (int k = 0; k <= n; ++k) {
+      // Chebyshev coefficients of the Lagrange basis polynomial l_k: c_m = (2/n) w''_k T_m(x_k) (halved at m = 0, n)
+      std::array<L, n + 1> c{};
+      for (int m = 0; m <= n; ++m)
+        c[m] = L(2) / n * (k == 0 || k == n ? L(0.5) : L(1)) * T(m, k) * (m == 0 || m == n ? L(0.5) : L(1));
+      for (int j = 0; j <= n; ++j) {
+        L q = 0;
+        for (int m = 0; m <= n; ++m) q += c[m] * (F1(m) - F(m, j));
+        Q[j][k] = j == 0 ? 0.0 : static_cast<double>(q);
+      }
+      for (int r = 0; r < 3; ++r) tail[r][k] = static_cast<double>(c[n - 2 + r]);
+    }
+  }
+  static const ChebRule& get() {
+    static const ChebRule rule;
+    return rule;
+  }
+};
+
+/// One isentropic fan curve from state a (elastic: s by (3.26) and elastic c; plastic: s = s_a, plastic
+/// c), as a function of y = ln(rho/rho_a) in [y_limit, 0]: (e, u) on composite Chebyshev-Lobatto panels
+/// (ChebRule), built lazily outwards from y = 0 as queries need them, then evaluated by barycentric
+/// interpolation. On each panel [y_e, y_s] (y_e < y_s <= 0), with the running integrals at y_s,
+///   J(y) = J(y_s) + int_{y_s}^{y} g,  g = exp(-phi) (A - s)/rho,  e = exp(phi) (e_a + J)   (NOTES 1),
+///   u(y) = u(y_s) + sign int_{y_s}^{y} c(y', e(y')) dy',
+// both integrals by the spectral integration matrix from the 17 nodal values (no nested quadrature:
+// the e-integrand depends on y only, and c on (y, e) at the same nodes). A panel is accepted when the
+// three highest Chebyshev coefficients of g and of c are below Tolerances::cheb_tail of the integrand's
+/// scale (for g the scale includes the round-off of A near rho0, where f(eta) ~ eta - 1 cancels: an
+/// absolute floor eps (|A'| rho + |A| + |s|)/rho); otherwise it is halved. If halving does not even
+/// quarter the tail, the tail is round-off and the panel is accepted. c^2 <= 0 at a node shrinks the
+/// panel towards the sound-speed limit; the curve ends (queries beyond it are invalid) when the panel
+/// cannot shrink further or the panel limit is reached.
+template <LinearEos E>
+class FanCurve {
+ public:
+  static constexpr int n = ChebRule::n;
+  FanCurve() = default;
+  FanCurve(const Medium<E>& med, const ThermoState& ahead, double sgn, bool pl, double y_limit)
+      : m_(med), a_(ahead), sign_(sgn), plastic_(pl), y_limit_(y_limit) {
+    const LinearInE l = m_.eos.linear(a_.rho);
+    b1_ = l.dB_drho;
+    b0_ = l.B - b1_ * a_.rho;
+  }
+  [[nodiscard]] const ThermoState& ahead() const noexcept { return a_; }
+  [[nodiscard]] bool plastic() const noexcept { return plastic_; }
+  [[nodiscard]] double deviator(double y) const noexcept { return plastic_ ? a_.s : a_.s - (4.0 / 3.0) * m_.mu * y; }
+
+  /// (e, u) at y; false if y lies beyond the end of the curve (y_limit, or c^2 <= 0 first).
+  bool eval(double y, double& e, double& u) const {
+    if (y == 0.0) {
+      e = a_.e;
+      u = a_.u;
+      return true;
+    }
+    if (!(y >= y_limit_) || !(y < 0.0)) return false;
+    while (y < y_cov_) {
+      if (!extend(y)) return false;
+    }
+    int ip = 0;
+    while (ip + 1 < np_ && y < panels_[ip].ye) ++ip;
+    const Panel& p = panels_[ip];
+    const ChebRule& r = ChebRule::get();
+    const double xq = (2.0 * y - (p.ys + p.ye)) / (p.ys - p.ye);
+    double num_e = 0.0, num_u = 0.0, den = 0.0;
+    for (int j = 0; j <= n; ++j) {
+      const double d = xq - r.x[j];
+      if (d == 0.0) {
+        e = p.e[j];
+        u = p.u[j];
+        return true;
+      }
+      const double t = r.w[j] / d;
+      num_e += t * p.e[j];
+      num_u += t * p.u[j];
+      den += t;
+    }
+    e = num_e / den;
+    u = num_u / den;
+    return true;
+  }
+
+ private:
+  struct Panel {
+    double ys, ye;  ///< start (towards y = 0) and end
+    double J_end;   ///< running energy integral at ye
+    std::array<double, n + 1> e, u;
+  };
+  static constexpr int kMaxPanels = static_cast<int>(Tolerances::fan_max_panels);
+
+  /// Adds panels until y is covered; false if the curve ends first.
+  bool extend(double y) const {
+    if (dead_ || np_ == kMaxPanels) return false;
+    const double ys = y_cov_;
+    const double room = ys - y_limit_;
+    double len = std::fmin(std::fmax(1.25 * (ys - y), next_len_), Tolerances::fan_max_panel);
+    if (len >= room || room - len < 1e-3 * room) len = room;  // end exactly at the limit (the yield density)
+    const double J0 = np_ ? panels_[np_ - 1].J_end : 0.0;
+    const double u0 = np_ ? panels_[np_ - 1].u[n] : a_.u;
+    // Halve the panel until its tail passes; if halving does not even quarter the tail, the tail is
+    // the integrands' round-off (independent of the length): keep the longer panel.
+    Panel& slot = panels_[np_];
+    Panel shorter;
+    BuildResult b = build(ys, len == room ? y_limit_ : ys - len, J0, u0, slot);
+    for (int attempt = 0; attempt < 60; ++attempt) {
+      if (b.c2_ok && b.tail_ratio <= 1.0) {
+        ++np_;
+        y_cov_ = slot.ye;
+        next_len_ = 2.0 * (ys - slot.ye);
+        return true;
+      }
+      len *= 0.5;
+      if (len <= 1e-13 * (1.0 + std::abs(ys))) break;
+      const BuildResult bs = build(ys, ys - len, J0, u0, shorter);
+      if (b.c2_ok && bs.c2_ok && bs.tail_ratio > 0.25 * b.tail_ratio) {
+        ++np_;  // round-off: the longer panel is as good
+        y_cov_ = slot.ye;
+        next_len_ = 2.0 * (ys - slot.ye);
+        return true;
+      }
+      slot = shorter;
+      b = bs;
+    }
+    dead_ = true;  // the sound-speed limit (or an unresolvable integrand) is at ys
+    return false;
+  }
+
+  struct BuildResult {
+    bool c2_ok;
+    double tail_ratio;  ///< max over (g, c) of tail / (cheb_tail * scale)
+  };
+  BuildResult build(double ys, double ye, double J0, double u0, Panel& p) const {
+    const ChebRule& r = ChebRule::get();
+    const double h2 = 0.5 * (ys - ye);
+    std::array<double, n + 1> yj, rho, g, c, phi;
+    std::array<LinearInE, n + 1> lin;
+    double g_scale = 0.0;
+    for (int j = 0; j <= n; ++j) {
+      yj[j] = j == 0 ? ys : (j == n ? ye : ye + h2 * (r.x[j] + 1.0));
+      rho[j] = a_.rho * std::exp(yj[j]);
+      const LinearInE l = lin[j] = m_.eos.linear(rho[j]);
+      const double s = deviator(yj[j]);
+      phi[j] = b0_ * (1.0 / a_.rho - 1.0 / rho[j]) + b1_ * yj[j];
+      const double ef = std::exp(-phi[j]);
+      g[j] = ef * (l.A - s) / rho[j];
+      // |A - s| <= |A| + |s|; |A'| rho is the round-off of A (rho carries one rounding)
+      g_scale = std::fmax(g_scale, ef * (std::abs(l.dA_drho) * rho[j] + std::abs(l.A) + std::abs(s)) / rho[j]);
+    }
+    double c_scale = 0.0;
+    bool ok = true;
+    for (int j = 0; j <= n; ++j) {
+      double I = 0.0;
+      for (int k = 0; k <= n; ++k) I += r.Q[j][k] * g[k];
+      const double J = J0 - h2 * I;
+      p.e[j] = std::exp(phi[j]) * (a_.e + J);
+      if (j == n) p.J_end = J;
+      const double c2 = sound_speed2(m_, rho[j], p.e[j], deviator(yj[j]), plastic_);
+      if (!(c2 > 0.0) || !std::isfinite(c2)) {
+        ok = false;
+        c[j] = 0.0;
+      } else {
+        c[j] = std::sqrt(c2);
+      }
+      // round-off scale of c: the terms of c^2 (p = A + B e cancels in strong tension) over 2c
+      const LinearInE& l = lin[j];
+      const double c2_terms = std::abs(l.dA_drho) + std::abs(l.dB_drho * p.e[j]) +
+                              (std::abs(l.A) + std::abs(l.B * p.e[j]) + std::abs(deviator(yj[j]))) * std::abs(l.B) / (rho[j] * rho[j]) +
+                              (plastic_ ? 0.0 : (4.0 / 3.0) * m_.mu / rho[j]);
+      if (ok) c_scale = std::fmax(c_scale, std::fmax(c[j], 0.5 * c2_terms / c[j]));
+    }
+    if (!ok) return {false, std::numeric_limits<double>::infinity()};
+    for (int j = 0; j <= n; ++j) {
+      double I = 0.0;
+      for (int k = 0; k <= n; ++k) I += r.Q[j][k] * c[k];
+      p.u[j] = u0 - sign_ * h2 * I;
+    }
+    p.ys = ys;
+    p.ye = ye;
+    double tg = 0.0, tc = 0.0;
+    for (int m = 0; m < 3; ++m) {
+      double ag = 0.0, ac = 0.0;
+      for (int k = 0; k <= n; ++k) {
+        ag += r.tail[m][k] * g[k];
+        ac += r.tail[m][k] * c[k];
+      }
+      tg += std::abs(ag);
+      tc += std::abs(ac);
+    }
+    const double tol = Tolerances::cheb_tail;
+    return {true, std::fmax(g_scale > 0.0 ? tg / (tol * g_scale) : 0.0, tc / (tol * c_scale))};
+  }
+
+  Medium<E> m_{};
+  ThermoState a_{};
+  double sign_ = 1.0;
+  bool plastic_ = false;
+  double y_limit_ = 0.0;
+  double b0_ = 0.0, b1_ = 0.0;
+  mutable std::array<Panel, kMaxPanels> panels_;
+  mutable int np_ = 0;
+  mutable double y_cov_ = 0.0;
+  mutable double next_len_ = 0.0;
+  mutable bool dead_ = false;
+};
+
 /// The state behind a side's wave(s) at one density, with the waves (outermost first).
 struct CurvePoint {
   ThermoState w;
   int n = 0;
   std::array<Wave, 2> waves{};
+};
+
+/// A point of a side's wave curve found from sigma: the density behind the wave(s), u there and
+/// du/dsigma along the curve (for the outer Newton iteration).
+struct SigmaPoint {
+  double rho;
+  double u;
+  double du_dsigma;
+  double drho_dsigma;
 };
 
 /// The wave curve of one side (see the file comment).
@@ -293,6 +573,18 @@ class SideCurve {
     rho_max_ = std::fmin(rho_max_, rho_h);
     // A compression yield density at or beyond the compression limit is never reached (e.g. Y0 -> inf).
     if (rho_c_ >= rho_max_) rho_c_ = std::numeric_limits<double>::infinity();
+    // The first fan piece from K: elastic down to the tension yield density (hydrodynamic: to vacuum),
+    // or plastic at once when K is yielded in tension (s = +s_y). Its panels are built on first use.
+    const double y_min = std::log(Tolerances::min_density_ratio);
+    if (!m_.strength) {
+      fan_k_ = FanCurve<E>(m_, k_, sign_, false, y_min);
+    } else if (rho_t_ < k_.rho) {
+      fan_k_ = FanCurve<E>(m_, k_, sign_, false, std::fmax(std::log(rho_t_ / k_.rho), y_min));
+    } else {
+      ThermoState kk = k_;
+      kk.s = m_.s_yield();
+      fan_k_ = FanCurve<E>(m_, kk, sign_, true, y_min);
+    }
   }
 
   [[nodiscard]] const ThermoState& ahead() const noexcept { return k_; }
@@ -303,12 +595,13 @@ class SideCurve {
   [[nodiscard]] double rho_tension_yield() const noexcept { return rho_t_; }
   [[nodiscard]] double rho_max() const noexcept { return rho_max_; }
 
-  /// sigma behind the wave(s) at density rho (fans: the energy quadrature only).
-  [[nodiscard]] double sigma_at(double rho) const { return at(rho, false).w.sigma(); }
+  /// sigma behind the wave(s) at density rho.
+  [[nodiscard]] double sigma_at(double rho) const { return local(rho).sigma; }
 
-  /// The state and waves at density rho. `with_u` = false skips the fan velocity quadrature
-  /// (u and the fan tail speeds are then NaN).
+  /// The state and waves at density rho. (`with_u` is kept for callers; u now always comes with the
+  /// fan's panels at no extra cost. Beyond the tension end of the curve the state is NaN.)
   [[nodiscard]] CurvePoint at(double rho, bool with_u = true) const {
+    (void)with_u;
     CurvePoint out;
     if (rho == k_.rho) {
       out.w = k_;
@@ -345,30 +638,26 @@ class SideCurve {
       out.waves[0] = jump_wave(WaveKind::plastic_shock, pl.speed, k_, pl.b);
       return out;
     }
-    // Step 2 (tension): fans by quadrature.
+    // Step 2 (tension): fans, from their Chebyshev panels.
     if (rho >= rho_t_) {
-      const Fan<E> fan(m_, k_, sign_, false);
-      out.w = fan.state(rho, with_u);
+      out.w = fan_state(fan_k_, rho);
       out.n = 1;
-      out.waves[0] = fan_wave(fan, m_.strength ? WaveKind::elastic_rarefaction : WaveKind::rarefaction, k_, out.w, with_u);
+      const WaveKind kind = !m_.strength ? WaveKind::rarefaction
+                                         : (fan_k_.plastic() ? WaveKind::plastic_rarefaction : WaveKind::elastic_rarefaction);
+      out.waves[0] = fan_wave(fan_k_, kind, k_, out.w);
       return out;
     }
     if (rho_t_ < k_.rho) {
       const ThermoState& yt = tension_yield_state();
-      const Fan<E> elastic(m_, k_, sign_, false);
-      const Fan<E> plastic(m_, yt, sign_, true);
-      out.w = plastic.state(rho, with_u);
+      out.w = fan_state(plastic_fan(), rho);
       out.n = 2;
-      out.waves[0] = fan_wave(elastic, WaveKind::elastic_rarefaction, k_, yt, true);
-      out.waves[1] = fan_wave(plastic, WaveKind::plastic_rarefaction, yt, out.w, with_u);
+      out.waves[0] = fan_wave(fan_k_, WaveKind::elastic_rarefaction, k_, yt);
+      out.waves[1] = fan_wave(plastic_fan(), WaveKind::plastic_rarefaction, yt, out.w);
       return out;
     }
-    ThermoState kk = k_;
-    kk.s = sy;
-    const Fan<E> plastic(m_, kk, sign_, true);
-    out.w = plastic.state(rho, with_u);
+    out.w = fan_state(fan_k_, rho);
     out.n = 1;
-    out.waves[0] = fan_wave(plastic, WaveKind::plastic_rarefaction, k_, out.w, with_u);
+    out.waves[0] = fan_wave(fan_k_, WaveKind::plastic_rarefaction, k_, out.w);
     return out;
   }
 
@@ -376,71 +665,95 @@ class SideCurve {
   /// Returns nullopt when the target lies beyond the tension end of the curve (the fan reaches
   /// c^2 <= 0 or vacuum first); throws PhysicsError when it lies beyond the compression limit.
   [[nodiscard]] std::optional<double> invert_sigma(double target) const {
+    const auto p = at_sigma(target);
+    if (!p) return std::nullopt;
+    return p->rho;
+  }
+
+  /// As invert_sigma, with u and du/dsigma there. Newton on rho with the analytic slope (Hugoniot:
+  /// hugoniot_slope; fans: d sigma/d rho = -c^2, du/drho = sign c/rho), started from `rho_guess` when it
+  /// lies on the right branch piece (else from the acoustic step off the piece's start), safeguarded
+  /// by bisection of the piece's bracket; stops when the Newton step is below Tolerances::rho_step of rho
+  /// (then u takes the step to first order).
+  [[nodiscard]] std::optional<SigmaPoint> at_sigma(double target, double rho_guess = 0.0) const {
     const double sk = k_.sigma();
-    if (target == sk) return k_.rho;
-    const auto tol = boost::math::tools::eps_tolerance<double>(Tolerances::root_bits);
-    const auto f = [&](double rho) { return sigma_at(rho) - target; };
-    if (target < sk) {
+    if (target == sk) {
+      const Local lk = local(k_.rho);
+      return SigmaPoint{k_.rho, k_.u, lk.du / lk.dsigma, 1.0 / lk.dsigma};
+    }
+    double lo, hi;
+    bool tension = target > sk;
+    if (!tension) {
       // compression: elastic piece [rho_K, rho_c], then plastic / overdriven piece [rho_c, rho_max)
-      double lo = k_.rho, flo = sk - target;
+      lo = k_.rho;
+      hi = rho_max_;
       if (rho_c_ > k_.rho && std::isfinite(rho_c_)) {
-        const double fc = yc_.sigma() - target;
-        if (fc <= 0.0) return bracketed_root(f, lo, rho_c_, flo, fc, tol, "elastic shock density");
-        lo = rho_c_;
-        flo = fc;
+        if (yc_.sigma() <= target) hi = rho_c_;
+        else lo = rho_c_;
       }
-      // acoustic guess from the piece start (the Hugoniot stiffens: usually an upper bound), expand to the limit
-      const ThermoState& st = lo == k_.rho ? k_ : yc_;
-      const double c2 = sound_speed2(m_, st.rho, st.e, st.s, m_.strength && lo > k_.rho ? true : false);
-      double hi = std::fmin(lo + 1.5 * flo / std::fmax(c2, 1e-300), 0.5 * (lo + rho_max_));
-      double fhi = f(hi);
-      for (int i = 0; fhi > 0.0 && i < 60; ++i) {
-        lo = hi;
-        flo = fhi;
-        hi = 0.5 * (hi + rho_max_);
-        if (!std::isfinite(rho_max_)) hi = 2.0 * lo;
-        fhi = f(hi);
+    } else {
+      // tension: elastic fan piece [rho_t, rho_K], then plastic fan piece down to the vacuum ratio
+      hi = k_.rho;
+      lo = Tolerances::min_density_ratio * k_.rho;
+      if (m_.strength && rho_t_ < k_.rho) {
+        if (tension_yield_state().sigma() >= target) lo = rho_t_;
+        else hi = rho_t_;
       }
-      if (!(fhi <= 0.0))
-        throw PhysicsError(std::string("exact solver, ") + side_name(side_) +
-                           " side: compression to sigma = " + std::to_string(target) +
-                           " Pa is beyond the EOS / Hugoniot limit (rho -> " + std::to_string(rho_max_) + ")");
-      return bracketed_root(f, lo, hi, flo, fhi, tol, "shock density");
     }
-    // tension: elastic fan piece [rho_t, rho_K], then plastic fan piece
-    double hi = k_.rho, fhi = sk - target;
-    if (m_.strength && rho_t_ < k_.rho) {
-      const double ft = tension_yield_state().sigma() - target;
-      if (ft >= 0.0) return bracketed_root(f, rho_t_, hi, ft, fhi, tol, "elastic rarefaction density");
-      hi = rho_t_;
-      fhi = ft;
+    double rho;
+    if (rho_guess > lo && rho_guess < hi) {
+      rho = rho_guess;
+    } else {
+      const double start = tension ? hi : lo;
+      const Local ls = local(start);
+      rho = start + (ls.sigma - target) / (-ls.dsigma);
+      if (!(rho > lo && rho < hi)) rho = tension ? std::fmax(0.5 * start, 0.5 * (lo + hi)) : 0.5 * (lo + std::fmin(hi, 2.0 * start));
     }
-    const ThermoState st = hi == k_.rho ? k_ : tension_yield_state();
-    const bool pl = m_.strength && hi <= rho_t_;  // plastic piece (or K yielded in tension)
-    const double c2 = sound_speed2(m_, st.rho, st.e, st.s, pl);
-    double y = -std::fmax(2.0 * (-fhi) / (st.rho * std::fmax(c2, 1e-300)), 1e-6);
-    const double y_min = std::log(Tolerances::min_density_ratio * k_.rho / hi);
-    for (int i = 0; i < 80; ++i) {
-      y = std::fmax(y, y_min);
-      const double lo = hi * std::exp(y);
-      const ThermoState w = at(lo, false).w;
-      const double cc = sound_speed2(m_, w.rho, w.e, w.s, pl);
-      if (!(cc > 0.0) || !std::isfinite(w.sigma())) return std::nullopt;  // c^2 <= 0 before the target
-      const double flo = w.sigma() - target;
-      if (flo >= 0.0) return bracketed_root(f, lo, hi, flo, fhi, tol, "rarefaction density");
-      if (y == y_min) return std::nullopt;  // vacuum before the target
-      hi = lo;
-      fhi = flo;
-      y *= 2.0;
+    bool lo_checked = !tension || lo == rho_t_;  // the tension end: checked before the bracket relies on it
+    for (std::uintmax_t it = 0; it < Tolerances::max_iter; ++it) {
+      const Local l = local(rho);
+      if (!std::isfinite(l.sigma) || !std::isfinite(l.u)) {
+        // beyond the end of the curve (c^2 <= 0): the bracket's lower end moves up
+        if (!tension) throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: non-finite shock state");
+        lo = rho;
+        lo_checked = true;
+        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) return std::nullopt;
+        rho = 0.5 * (lo + hi);
+        continue;
+      }
+      const double f = l.sigma - target;
+      if (f == 0.0) return SigmaPoint{rho, l.u, l.du / l.dsigma, 1.0 / l.dsigma};
+      if (f > 0.0) lo = rho;
+      else hi = rho;
+      const double step = -f / l.dsigma;
+      if (std::abs(step) <= Tolerances::rho_step * rho) return SigmaPoint{rho + step, l.u + l.du * step, l.du / l.dsigma, 1.0 / l.dsigma};
+      double next = rho + step;
+      if (!(next > lo && next < hi)) {
+        if (!lo_checked && !(next > lo)) {
+          // Newton points past the vacuum end: is the target reachable at all? (A non-finite sigma
+          // there means the curve ends above it: the bisection below then finds that end.)
+          lo_checked = true;
+          const Local le = local(lo);
+          if (std::isfinite(le.sigma) && std::isfinite(le.u) && le.sigma < target) return std::nullopt;
+        }
+        next = 0.5 * (lo + hi);
+      }
+      if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) {
+        const Local lm = local(next);
+        if (!std::isfinite(lm.sigma)) return std::nullopt;
+        return SigmaPoint{next, lm.u, lm.du / lm.dsigma, 1.0 / lm.dsigma};
+      }
+      rho = next;
     }
-    return std::nullopt;
+    throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: no convergence (density at sigma = " +
+                       std::to_string(target) + ")");
   }
 
   /// The tension end of the curve: the smallest density with c^2 > 0 (or the vacuum ratio), and sigma there.
   [[nodiscard]] std::pair<double, double> tension_limit() const {
     const auto c2_of = [&](double rho) {
       const ThermoState w = at(rho, false).w;
-      const bool pl = m_.strength && rho < rho_t_;
+      const bool pl = m_.strength && (rho < rho_t_ || rho_t_ >= k_.rho);
       return sound_speed2(m_, w.rho, w.e, w.s, pl);
     };
     double good = k_.rho;
@@ -451,7 +764,8 @@ class SideCurve {
         const auto tol = boost::math::tools::eps_tolerance<double>(40);
         const double rc = bracketed_root([&](double r) { const double v = c2_of(r); return std::isfinite(v) ? v : -1.0; },
                                          rho, good, std::isfinite(c2) ? c2 : -1.0, c2_of(good), tol, "sound-speed limit");
-        const double r = rc * (1.0 + 1e-9);
+        double r = rc * (1.0 + 1e-9);
+        if (!std::isfinite(sigma_at(r))) r = good;
         return {r, sigma_at(r)};
       }
       good = rho;
@@ -463,20 +777,72 @@ class SideCurve {
   /// Y_t: the state at the end of the elastic fan (computed once, on first use).
   [[nodiscard]] const ThermoState& tension_yield_state() const {
     if (!yt_) {
-      const Fan<E> fan(m_, k_, sign_, false);
-      yt_ = fan.state(rho_t_, true);
+      yt_ = fan_state(fan_k_, rho_t_);
       yt_->s = m_.s_yield();
     }
     return *yt_;
   }
 
  private:
+  /// sigma, u and their rho-derivatives along the curve (NaN beyond its tension end).
+  struct Local {
+    double sigma, dsigma, u, du;
+  };
+  [[nodiscard]] Local local(double rho) const {
+    if (rho > k_.rho) {
+      const double sy = m_.s_yield();
+      const auto shock = [&](const ThermoState& a, double s_b, double ds_b) {
+        const Jump j = hugoniot(m_, a, rho, s_b, sign_);
+        const JumpSlope d = hugoniot_slope(m_, a, j, ds_b, sign_);
+        return Local{j.b.sigma(), d.dsigma, j.b.u, d.du};
+      };
+      if (rho <= rho_c_) return shock(k_, elastic_deviator(k_.s, k_.rho, rho, m_.mu), -(4.0 / 3.0) * m_.mu / rho);
+      if (rho_c_ > k_.rho) {
+        const Jump pl = hugoniot(m_, yc_, rho, -sy, sign_);
+        if (pl.mass_flux <= m_pre_) {
+          const JumpSlope d = hugoniot_slope(m_, yc_, pl, 0.0, sign_);
+          return {pl.b.sigma(), d.dsigma, pl.b.u, d.du};
+        }
+      }
+      return shock(k_, -sy, 0.0);
+    }
+    const FanCurve<E>* fan = &fan_k_;
+    if (rho < k_.rho && rho < rho_t_ && rho_t_ < k_.rho) {
+      (void)tension_yield_state();
+      fan = &plastic_fan();
+    }
+    const ThermoState w = fan_state(*fan, rho);
+    const double c2 = sound_speed2(m_, w.rho, w.e, w.s, fan->plastic());
+    const double c = std::sqrt(c2);
+    return {w.sigma(), -c2, w.u, sign_ * c / rho};
+  }
+
+  [[nodiscard]] ThermoState fan_state(const FanCurve<E>& fan, double rho) const {
+    const ThermoState& a = fan.ahead();
+    const double y = rho == a.rho ? 0.0 : std::log(rho / a.rho);
+    double e, u;
+    if (!fan.eval(y, e, u)) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      return {rho, nan, nan, nan, nan};
+    }
+    return {rho, u, pressure(m_.eos, rho, e), fan.deviator(y), e};
+  }
+
+  [[nodiscard]] const FanCurve<E>& plastic_fan() const {
+    if (!fan_t_) {
+      const ThermoState& yt = tension_yield_state();
+      fan_t_.emplace(m_, yt, sign_, true, std::log(Tolerances::min_density_ratio * k_.rho / yt.rho));
+    }
+    return *fan_t_;
+  }
+
   static Wave jump_wave(WaveKind kind, double speed, const ThermoState& a, const ThermoState& b) noexcept {
     return {kind, speed, speed, a, b};
   }
-  static Wave fan_wave(const Fan<E>& fan, WaveKind kind, const ThermoState& a, const ThermoState& b, bool with_u) {
-    const double head = a.u + fan.sign * std::sqrt(sound_speed2(fan.m, a.rho, a.e, fan.plastic ? fan.a.s : a.s, fan.plastic));
-    const double tail = with_u ? fan.char_speed(b) : std::numeric_limits<double>::quiet_NaN();
+  Wave fan_wave(const FanCurve<E>& fan, WaveKind kind, const ThermoState& a, const ThermoState& b) const {
+    const bool pl = fan.plastic();
+    const double head = a.u + sign_ * std::sqrt(sound_speed2(m_, a.rho, a.e, pl ? fan.ahead().s : a.s, pl));
+    const double tail = b.u + sign_ * std::sqrt(sound_speed2(m_, b.rho, b.e, b.s, pl));
     return {kind, head, tail, a, b};
   }
 
@@ -487,7 +853,9 @@ class SideCurve {
   double rho_c_ = 0.0, rho_t_ = 0.0, rho_max_ = 0.0;
   ThermoState yc_;
   double m_pre_ = 0.0, lambda_pre_ = 0.0;
+  FanCurve<E> fan_k_;
   mutable std::optional<ThermoState> yt_;
+  mutable std::optional<FanCurve<E>> fan_t_;
 };
 
 }  // namespace ep1d::exact
