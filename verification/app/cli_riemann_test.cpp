@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
+#include "ep1d/exact/exact.hpp"
 #include "ep1d/riemann/solvers.hpp"
 
 namespace ep1d {
@@ -99,6 +101,89 @@ TEST(CliRiemann, BatchModeKeepsOrderAndReportsFailuresPerLine) {
   EXPECT_GT(out[2]["sigma_star"].get<double>(), 0.0);  // the separating problem (tension): order kept
   EXPECT_LT(out[0]["sigma_star"].get<double>(), 0.0);
   EXPECT_TRUE(out[3].contains("error"));
+}
+
+/// The "waves" array of `--solver exact` against the library's ExactSolution: x order (left side
+/// outermost first, the contact, right side innermost first), sides, kinds, speeds (a jump's "speed", a
+/// fan's "head"/"tail") and the state behind each wave, to the last bit (shortest round-trip digits).
+void expect_waves_match(const nlohmann::json& waves, const exact::ExactSolution& x) {
+  ASSERT_TRUE(waves.is_array());
+  ASSERT_EQ(waves.size(), x.waves().size());
+  const std::size_t nl = x.left_waves().size();
+  double prev = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < waves.size(); ++i) {
+    const auto& j = waves[i];
+    const exact::Wave& w = x.waves()[i];
+    SCOPED_TRACE("wave " + std::to_string(i) + ": " + j.dump());
+    EXPECT_EQ(j["side"], i < nl ? "left" : (i == nl ? "contact" : "right"));
+    EXPECT_EQ(j["kind"], std::string(name_of(w.kind)));
+    const ThermoState& behind = w.kind == exact::WaveKind::contact ? x.left_star : w.behind;
+    EXPECT_EQ(j["state"]["rho"].get<double>(), behind.rho);
+    EXPECT_EQ(j["state"]["u"].get<double>(), behind.u);
+    EXPECT_EQ(j["state"]["p"].get<double>(), behind.p);
+    if (exact::is_fan(w.kind)) {
+      EXPECT_FALSE(j.contains("speed"));
+      EXPECT_EQ(j["head"].get<double>(), w.head);
+      EXPECT_EQ(j["tail"].get<double>(), w.tail);
+    } else {
+      EXPECT_FALSE(j.contains("head"));
+      EXPECT_EQ(j["speed"].get<double>(), w.speed());
+    }
+    // x order: every wave edge is at or right of the previous one
+    const double left_edge = exact::is_fan(w.kind) ? std::fmin(w.head, w.tail) : w.speed();
+    const double right_edge = exact::is_fan(w.kind) ? std::fmax(w.head, w.tail) : w.speed();
+    EXPECT_GE(left_edge, prev);
+    prev = right_edge;
+  }
+}
+
+TEST(CliRiemann, ExactSolverPrintsTheWaveListInXOrder) {
+  // Cu 20 m/s on Cu at -20 m/s: an elastic precursor and a plastic shock on each side.
+  const CliResult r = run({"riemann", "--solver", "exact", "--left", kCuLeft, "--right", kCuRight});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("waves")) << r.out;
+  const Material& cu = builtin_material("copper");
+  const exact::ExactSolution x = exact::solve_exact({8930, 20, 1e5, 0}, {8930, -20, 1e5, 0}, cu, cu);
+  expect_waves_match(j["waves"], x);
+  ASSERT_EQ(j["waves"].size(), 5u);
+  const char* kinds[] = {"elastic-shock", "plastic-shock", "contact", "plastic-shock", "elastic-shock"};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(j["waves"][i]["kind"], kinds[i]) << i;
+  EXPECT_EQ(j["plastic_left"], true);
+  EXPECT_EQ(j["plastic_right"], true);
+  // the other solvers print no wave list
+  const CliResult m = run({"riemann", "--solver", "mhllcep", "--left", kCuLeft, "--right", kCuRight});
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_FALSE(nlohmann::json::parse(m.out).contains("waves"));
+}
+
+TEST(CliRiemann, ExactSolverBatchPrintsAWaveListPerLine) {
+  // line 1: the shock pair; line 2: the release (elastic fan + plastic fan on each side); line 3: bad input
+  namespace fs = std::filesystem;
+  const fs::path batch = fs::temp_directory_path() / ("ep1d_batch_exact_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream f(batch);
+    f << R"({"left": )" << kCuLeft << R"(, "right": )" << kCuRight << "}\n";
+    f << R"({"left": )" << kCuRight << R"(, "right": )" << kCuLeft << "}\n";
+    f << R"({"left": {"rho": -1, "u": 0, "p": 0, "material": "copper"}, "right": )" << kCuRight << "}\n";
+  }
+  const CliResult r = run({"riemann", "--solver", "exact", "--batch", batch.string()});
+  fs::remove(batch);
+  EXPECT_NE(r.exit_code, 0);  // line 3
+  std::istringstream lines(r.out);
+  std::vector<nlohmann::json> out;
+  for (std::string line; std::getline(lines, line);) out.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(out.size(), 3u);
+  const Material& cu = builtin_material("copper");
+  expect_waves_match(out[0]["waves"], exact::solve_exact({8930, 20, 1e5, 0}, {8930, -20, 1e5, 0}, cu, cu));
+  const exact::ExactSolution rel = exact::solve_exact({8930, -20, 1e5, 0}, {8930, 20, 1e5, 0}, cu, cu);
+  expect_waves_match(out[1]["waves"], rel);
+  ASSERT_EQ(out[1]["waves"].size(), 5u);
+  const char* kinds[] = {"elastic-rarefaction", "plastic-rarefaction", "contact", "plastic-rarefaction",
+                         "elastic-rarefaction"};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(out[1]["waves"][i]["kind"], kinds[i]) << i;
+  EXPECT_TRUE(out[2].contains("error"));
+  EXPECT_FALSE(out[2].contains("waves"));
 }
 
 TEST(CliRiemann, BadInputExitsWithTwoAndNamesTheField) {
