@@ -58,7 +58,8 @@ template <LinearEos EL, LinearEos ER>
   return out;
 }
 
-/// HLLCE with the exact-shock strategy (defined in ep1d/exact; not a hot-loop path).
+/// HLLCE with the exact-shock strategy (defined in ep1d/exact). Each call runs a full exact Riemann
+/// solve (exact::solve_exact) before HLLCE itself: meant for verification, not a hot-loop path.
 [[nodiscard]] RiemannResult hllce_exact_shock(const State& l, const State& r, const Material& ml, const Material& mr);
 
 struct HllceSolver {

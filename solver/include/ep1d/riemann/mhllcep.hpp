@@ -206,7 +206,9 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
 
 /// MHLLCEP behind the one Riemann signature (paper and plastic-aware strategies; exact-shock is
 /// provided by ep1d/exact through mhllcep_solve with its own policy).
-/// MHLLCEP with the exact-shock strategy (defined in ep1d/exact; not a hot-loop path).
+/// MHLLCEP with the exact-shock strategy (defined in ep1d/exact). Each call runs a full exact Riemann
+/// solve (exact::solve_exact: ~2-3 us shock-only, ~8-13 us with fans, Release) before MHLLCEP itself:
+/// meant for verification and references, not a hot-loop path.
 [[nodiscard]] RiemannResult mhllcep_exact_shock(const State& l, const State& r, const Material& ml,
                                                 const Material& mr);
 
