@@ -54,3 +54,15 @@ ep1d_add_cli_test(golden.cli.missing-golden-fails
 ep1d_add_cli_test(golden.cli.approve-needs-reason
   COMMAND golden approve piston/mhllcep --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/scratch-golden --reason " "
   LABELS golden cli WILL_FAIL)
+
+# ---- The harness commands' contracts -------------------------------------------------------------
+ep1d_add_cli_test(cli.converge.cells-must-increase
+  COMMAND converge verification/scenes/piston.json --cells 200,100 LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.converge.one-reference-only
+  COMMAND converge verification/scenes/piston.json --cells 50,100 --reference exact --reference-cells 400 LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.exact.refuses-a-non-riemann-scene
+  COMMAND exact verification/scenes/wilkins.json LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.exact.piston
+  COMMAND exact verification/scenes/piston.json --cells 50 LABELS cli PASS_REGEX "\"solver\":\"exact\"")
+ep1d_add_cli_test(cli.compare.impact-plastic
+  COMMAND compare verification/scenes/impact-plastic.json --cells 100 LABELS cli PASS_REGEX "\\| hllce \\|")
