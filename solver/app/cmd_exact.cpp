@@ -26,14 +26,8 @@ int cmd_exact(std::span<const std::string> argv) {
   const Args args(argv, kSpecs, 1);
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d exact SCENE.json)");
   const std::string file = args.positional()[0];
-  io::Json doc = io::read_json_file(file);
-  for (const auto& set : args.values("set")) io::apply_set(doc, set);
-  scheme::Scene scene;
-  try {
-    scene = io::parse_scene(doc);
-  } catch (const InputError& e) {
-    throw e.in_file(file);
-  }
+  const std::vector<std::string> sets = args.values("set");
+  scheme::Scene scene = io::load_scene(file, sets);
   if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
   harness::ExactReference ref;
   try {

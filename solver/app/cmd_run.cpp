@@ -54,14 +54,8 @@ int cmd_run(std::span<const std::string> argv) {
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d run SCENE.json)");
   const std::string file = args.positional()[0];
 
-  io::Json doc = io::read_json_file(file);
-  for (const auto& set : args.values("set")) io::apply_set(doc, set);
-  scheme::Scene scene;
-  try {
-    scene = io::parse_scene(doc);
-  } catch (const InputError& e) {
-    throw e.in_file(file);
-  }
+  const std::vector<std::string> sets = args.values("set");
+  scheme::Scene scene = io::load_scene(file, sets);
   if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
 
   scheme::RunControl control;

@@ -13,19 +13,12 @@
 namespace ep1d {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 std::string join(const std::string& path, const char* field) {
   return path.empty() ? std::string(field) : path + "." + field;
 }
 
 void check(bool ok, const std::string& path, const char* field, const char* expected, double v) {
-  if (!ok) throw InputError(join(path, field), std::string("expected ") + expected + ", got " + fmt(v));
+  if (!ok) throw InputError(join(path, field), std::string("expected ") + expected + ", got " + format_number(v));
 }
 
 }  // namespace

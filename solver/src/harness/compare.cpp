@@ -28,20 +28,13 @@ double interface_sigma_jump(const scheme::RunResult& r) {
 }
 
 CompareResult compare(const CompareSpec& spec) {
-  const io::Json base = io::read_json_file(spec.scene_file);
   CompareResult out;
   std::optional<ExactReference> exact;
   std::optional<Profile> stored;
   for (RiemannSolverKind solver : spec.solvers) {
-    io::Json doc = base;
-    for (const auto& s : spec.sets) io::apply_set(doc, s);
-    io::apply_set(doc, "scheme.riemann=" + std::string(name_of(solver)));
-    scheme::Scene scene;
-    try {
-      scene = io::parse_scene(doc);
-    } catch (const InputError& e) {
-      throw e.in_file(spec.scene_file);
-    }
+    std::vector<std::string> sets = spec.sets;
+    sets.push_back("scheme.riemann=" + std::string(name_of(solver)));
+    scheme::Scene scene = io::load_scene(spec.scene_file, sets);
     if (spec.cells) scheme::scale_cells(scene, spec.cells);
     if (out.scene.empty()) {
       out.scene = scene.name;

@@ -8,13 +8,6 @@
 namespace ep1d::harness {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 bool starts_with_path(const std::string& path, const std::string& prefix) {
   return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
                             (path[prefix.size()] == '.' || path[prefix.size()] == '['));
@@ -183,7 +176,7 @@ std::string Violation::describe() const {
   }
   os << (what == "nan" ? "non-finite mismatch" : "out of tolerance");
   if (worst_index >= 0) os << " in " << count << " element(s); worst [" << worst_index << "]";
-  os << " value " << fmt(actual) << ", golden " << fmt(expected) << ", " << fmt(ratio) << " x tolerance";
+  os << " value " << format_number(actual) << ", golden " << format_number(expected) << ", " << format_number(ratio) << " x tolerance";
   return os.str();
 }
 

@@ -213,9 +213,7 @@ io::OrderedJson profile_json(const Profile& p, const std::string& label) {
 }
 
 scheme::Scene load_scene(const std::string& file, const std::vector<std::string>& sets, std::size_t cells) {
-  io::Json doc = io::read_json_file(file);
-  for (const auto& s : sets) io::apply_set(doc, s);
-  scheme::Scene sc = io::parse_scene(doc);
+  scheme::Scene sc = io::load_scene(file, sets);
   if (cells) scheme::scale_cells(sc, cells);
   return sc;
 }

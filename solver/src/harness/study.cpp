@@ -15,16 +15,6 @@
 namespace ep1d::harness {
 namespace {
 
-scheme::Scene load_scene(const StudySpec& spec) {
-  io::Json doc = io::read_json_file(spec.scene_file);
-  for (const auto& s : spec.sets) io::apply_set(doc, s);
-  try {
-    return io::parse_scene(doc);
-  } catch (const InputError& e) {
-    throw e.in_file(spec.scene_file);
-  }
-}
-
 bool smooth(const scheme::Scene& s) {
   return std::any_of(s.layers.begin(), s.layers.end(), [](const scheme::Layer& l) { return !l.initial.is_constant(); });
 }
@@ -68,7 +58,7 @@ StudyResult run_study(const StudySpec& spec) {
   if (!std::is_sorted(spec.cells.begin(), spec.cells.end()) ||
       std::adjacent_find(spec.cells.begin(), spec.cells.end()) != spec.cells.end())
     throw InputError("--cells", "resolutions must increase strictly (coarse to fine)");
-  const scheme::Scene base = load_scene(spec);
+  const scheme::Scene base = io::load_scene(spec.scene_file, spec.sets);
   StudyResult out;
   out.scene = base.name;
   out.cells = spec.cells;

@@ -21,13 +21,6 @@ std::string type_of(const Json& j) {
   return "a " + std::string(j.type_name());
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 std::string child_path(const std::string& parent, std::string_view key) {
@@ -41,7 +34,7 @@ std::string index_path(const std::string& parent, std::size_t i) {
 double read_number(const Json& j, const std::string& path) {
   if (!j.is_number()) throw InputError(path, "expected a number, got " + type_of(j));
   const double v = j.get<double>();
-  if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + fmt(v));
+  if (!std::isfinite(v)) throw InputError(path, "expected a finite number, got " + format_number(v));
   return v;
 }
 
@@ -97,17 +90,17 @@ void ObjectReader::finish() const {
 }
 
 double require_positive(double v, const std::string& path) {
-  if (!(v > 0.0)) throw InputError(path, "expected a number > 0, got " + fmt(v));
+  if (!(v > 0.0)) throw InputError(path, "expected a number > 0, got " + format_number(v));
   return v;
 }
 
 double require_non_negative(double v, const std::string& path) {
-  if (!(v >= 0.0)) throw InputError(path, "expected a number >= 0, got " + fmt(v));
+  if (!(v >= 0.0)) throw InputError(path, "expected a number >= 0, got " + format_number(v));
   return v;
 }
 
 double require_greater(double v, double bound, const std::string& path) {
-  if (!(v > bound)) throw InputError(path, "expected a number > " + fmt(bound) + ", got " + fmt(v));
+  if (!(v > bound)) throw InputError(path, "expected a number > " + format_number(bound) + ", got " + format_number(v));
   return v;
 }
 

@@ -9,13 +9,6 @@
 namespace ep1d::io {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 // The EOS type registry: JSON "type" name -> strict parser.
 struct EosParser {
   std::string_view type;
@@ -98,22 +91,22 @@ void validate_state(const State& w, const Material& m, const std::string& path) 
   const auto fail = [&](const char* field, const std::string& what) {
     throw InputError(child_path(path, field), what);
   };
-  if (!(std::isfinite(w.rho) && w.rho > 0)) fail("rho", "expected a finite density > 0, got " + fmt(w.rho));
-  if (!std::isfinite(w.u)) fail("u", "expected a finite number, got " + fmt(w.u));
-  if (!std::isfinite(w.p)) fail("p", "expected a finite number, got " + fmt(w.p));
-  if (!std::isfinite(w.s)) fail("s_xx", "expected a finite number, got " + fmt(w.s));
+  if (!(std::isfinite(w.rho) && w.rho > 0)) fail("rho", "expected a finite density > 0, got " + format_number(w.rho));
+  if (!std::isfinite(w.u)) fail("u", "expected a finite number, got " + format_number(w.u));
+  if (!std::isfinite(w.p)) fail("p", "expected a finite number, got " + format_number(w.p));
+  if (!std::isfinite(w.s)) fail("s_xx", "expected a finite number, got " + format_number(w.s));
   with_medium(m, [&](const auto& md) {
     const double rho_max = md.eos.rho_max();
     if (!(w.rho < rho_max))
-      fail("rho", "density " + fmt(w.rho) + " is at or beyond the Mie-Grueneisen singularity rho0 s/(s-1) = " +
-                      fmt(rho_max));
-    if (!md.strength && w.s != 0.0) fail("s_xx", "expected 0 for a fluid (no shear modulus), got " + fmt(w.s));
+      fail("rho", "density " + format_number(w.rho) + " is at or beyond the Mie-Grueneisen singularity rho0 s/(s-1) = " +
+                      format_number(rho_max));
+    if (!md.strength && w.s != 0.0) fail("s_xx", "expected 0 for a fluid (no shear modulus), got " + format_number(w.s));
     // Tolerance 1e-9 relative: states that come from a radial return sit on the surface to round-off.
     if (md.strength && std::abs(w.s) > md.s_yield() * (1.0 + 1e-9))
-      fail("s_xx", "|s_xx| = " + fmt(std::abs(w.s)) + " is beyond the yield surface 2 Y0 / 3 = " + fmt(md.s_yield()));
+      fail("s_xx", "|s_xx| = " + format_number(std::abs(w.s)) + " is beyond the yield surface 2 Y0 / 3 = " + format_number(md.s_yield()));
     const double c2 = elastic_sound_speed2(md, w);
     if (!(c2 > 0.0) || !std::isfinite(c2))
-      fail("p", "the state has no real sound speed (c^2 = " + fmt(c2) + "); pressure too low for this density");
+      fail("p", "the state has no real sound speed (c^2 = " + format_number(c2) + "); pressure too low for this density");
   });
 }
 

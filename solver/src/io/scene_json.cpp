@@ -12,13 +12,6 @@
 namespace ep1d::io {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 template <NamedChoice E>
 void read_choice(ObjectReader& r, std::string_view key, E& out) {
   if (const auto name = r.optional_string(key)) out = parse_choice<E>(*name, r.path(key));
@@ -67,7 +60,7 @@ Options parse_scheme_options(const Json& j, const std::string& path) {
   read_choice(r, "time", o.time);
   read_choice(r, "stress_update", o.stress_update);
   if (const auto cfl = r.optional_number("cfl")) {
-    if (!(*cfl > 0.0 && *cfl <= 1.0)) throw InputError(r.path("cfl"), "expected a number in (0, 1], got " + fmt(*cfl));
+    if (!(*cfl > 0.0 && *cfl <= 1.0)) throw InputError(r.path("cfl"), "expected a number in (0, 1], got " + format_number(*cfl));
     o.cfl = *cfl;
   }
   r.finish();
@@ -114,11 +107,11 @@ scheme::Scene parse_scene(const Json& j) {
     layer.x0 = read_number(x[0], index_path(lr.path("x"), 0));
     layer.x1 = read_number(x[1], index_path(lr.path("x"), 1));
     if (!(layer.x1 > layer.x0))
-      throw InputError(lr.path("x"), "expected x0 < x1, got [" + fmt(layer.x0) + ", " + fmt(layer.x1) + "]");
+      throw InputError(lr.path("x"), "expected x0 < x1, got [" + format_number(layer.x0) + ", " + format_number(layer.x1) + "]");
     if (k > 0) {
       const double prev = sc.layers.back().x1;
       if (std::abs(layer.x0 - prev) > 1e-12 * std::max(std::abs(prev), layer.x1 - layer.x0))
-        throw InputError(index_path(lr.path("x"), 0), "layers must be contiguous: expected " + fmt(prev) + ", got " + fmt(layer.x0));
+        throw InputError(index_path(lr.path("x"), 0), "layers must be contiguous: expected " + format_number(prev) + ", got " + format_number(layer.x0));
       layer.x0 = prev;
     }
     layer.cells = parse_cells(lr.at("cells"), lr.path("cells"));
@@ -235,6 +228,16 @@ OrderedJson run_to_json(const scheme::RunResult& r) {
   o["conservation"] = std::move(cons);
   o["timing"] = OrderedJson{{"wall_s", r.wall_s}, {"cell_steps", r.cell_steps()}, {"ns_per_cell_step", r.ns_per_cell_step()}};
   return o;
+}
+
+scheme::Scene load_scene(const std::string& file, std::span<const std::string> sets) {
+  Json doc = read_json_file(file);
+  try {
+    for (const auto& set : sets) apply_set(doc, set);
+    return parse_scene(doc);
+  } catch (const InputError& e) {
+    throw e.in_file(file);
+  }
 }
 
 }  // namespace ep1d::io

@@ -11,13 +11,6 @@
 namespace ep1d::scheme {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 // 5-point Gauss-Legendre on [-1, 1] (exact for polynomials of degree 9).
 constexpr std::array<double, 5> kGaussX{0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
                                         0.9061798459386640};
@@ -27,17 +20,17 @@ constexpr std::array<double, 5> kGaussW{0.5688888888888889, 0.4786286704993665, 
 /// The checks of io::validate_state, repeated here so that the scheme does not depend on io.
 void check_state(const State& w, const Material& mat, const std::string& path, double x) {
   const auto fail = [&](const std::string& what) {
-    throw InputError(path, what + " at x = " + fmt(x) + " (rho = " + fmt(w.rho) + ", u = " + fmt(w.u) +
-                               ", p = " + fmt(w.p) + ", s_xx = " + fmt(w.s) + ")");
+    throw InputError(path, what + " at x = " + format_number(x) + " (rho = " + format_number(w.rho) + ", u = " + format_number(w.u) +
+                               ", p = " + format_number(w.p) + ", s_xx = " + format_number(w.s) + ")");
   };
   if (!(std::isfinite(w.rho) && w.rho > 0)) fail("expected a finite density > 0");
   if (!std::isfinite(w.u) || !std::isfinite(w.p) || !std::isfinite(w.s)) fail("expected finite values");
   with_medium(mat, [&](const auto& m) {
-    if (!(w.rho < m.eos.rho_max())) fail("density at or beyond the EOS singularity " + fmt(m.eos.rho_max()));
+    if (!(w.rho < m.eos.rho_max())) fail("density at or beyond the EOS singularity " + format_number(m.eos.rho_max()));
     if (!m.strength && w.s != 0.0) fail("s_xx must be 0 for a fluid");
     if (m.strength && std::abs(w.s) > m.s_yield() * (1.0 + 1e-9)) fail("|s_xx| beyond the yield surface 2 Y0 / 3");
     const double c2 = elastic_sound_speed2(m, w);
-    if (!(c2 > 0.0) || !std::isfinite(c2)) fail("no real sound speed (c^2 = " + fmt(c2) + ")");
+    if (!(c2 > 0.0) || !std::isfinite(c2)) fail("no real sound speed (c^2 = " + format_number(c2) + ")");
   });
 }
 

@@ -8,10 +8,19 @@
 //   stops on it exits with code 3.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace ep1d {
+
+/// A number as error messages print it: 17 significant digits, so the value round-trips.
+[[nodiscard]] inline std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
 
 class InputError : public std::runtime_error {
  public:

@@ -27,6 +27,7 @@
 //    "timing": {"wall_s", "cell_steps", "ns_per_cell_step"}}
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -44,6 +45,10 @@ namespace ep1d::io {
 /// at PATH ("scheme.riemann", "layers[1].cells", "boundaries.left.u"). Array elements must exist;
 /// missing object keys on the way are created (the strict parse then rejects what is not schema).
 void apply_set(Json& doc, std::string_view assignment);
+
+/// Reads a scene file, applies the `--set` overrides in order and parses it strictly; every
+/// InputError is prefixed with the file name.
+[[nodiscard]] scheme::Scene load_scene(const std::string& file, std::span<const std::string> sets = {});
 
 [[nodiscard]] OrderedJson run_to_json(const scheme::RunResult& r);
 
