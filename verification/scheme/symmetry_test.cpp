@@ -132,15 +132,15 @@ TEST_P(Solvers, ImpactPlasticMirrorIsTheMirrorAndGalileanImageAtFirstOrder) {
   EXPECT_LE(worst, 1e-10);
 }
 
-TEST_P(Solvers, ImpactPlasticMirrorWithWeno3IsCloseButNotRoundOff) {
-  // KNOWN SHORTFALL (issue 4 asks for round-off): with WENO3 the two runs differ by a measured
-  // 1.1e-6 (MHLLCEP) / 1.35e-5 (HLLCE) of the field ranges, at the elastic precursors (cells
-  // behind the fronts at the yield surface), in both characteristic and primitive variables,
-  // while first order is round-off. Not yet explained; the bound below (1e-4) records the
-  // present state so that any regression shows, and the report lists it as open.
+TEST_P(Solvers, ImpactPlasticMirrorIsTheMirrorAndGalileanImageWithWeno3) {
+  // WENO3 (characteristic variables, SSPRK3): round-off too. Measured 8.3e-11 (MHLLCEP), 8.8e-11
+  // (HLLCE) of the ranges at 4e35d3f (an earlier version of the scheme differed by ~1e-6 at the
+  // elastic precursors; that is gone). Bound 1e-9: about 10x the measured value, for other
+  // compilers and optimisation levels (the checked preset builds at -O1); a real asymmetry shows
+  // at 1e-6 or more.
   const double worst = mirror_defect(GetParam(), "weno3");
   RecordProperty("worst_relative", std::to_string(worst));
-  EXPECT_LE(worst, 1e-4);
+  EXPECT_LE(worst, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scheme, Solvers, ::testing::Values("mhllcep", "hllce"));
