@@ -71,13 +71,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"wilkins-early", "hllce", "first-order", 200}, Case{"impact-plastic", "mhllcep", "weno3", 200},
                       Case{"impact-elastic", "mhllcep", "weno3", 200}, Case{"accuracy", "mhllcep", "weno3", 50},
                       Case{"accuracy", "hllce", "weno3", 50}),
-    [](const ::testing::TestParamInfo<Case>& param_info) {
-      const Case& p = param_info.param;
-      std::string n = std::string(p.scene) + "_" + p.riemann + "_" + p.reconstruction;
-      for (char& ch : n)
-        if (ch == '-') ch = '_';
-      return n;
-    });
+    test::scene_case_name<Case>);
 
 }  // namespace
 }  // namespace ep1d::scheme

@@ -15,13 +15,8 @@
 namespace ep1d::scheme {
 namespace {
 
-test::L1Errors errors_at(const std::string& scene, std::size_t n, std::vector<std::string> sets = {}) {
-  io::Json doc = io::read_json_file(test::scene_path(scene));
-  for (const auto& s : sets) io::apply_set(doc, s);
-  Scene sc = io::parse_scene(doc);
-  scale_cells(sc, n);
-  const auto ref = test::exact_reference(sc);
-  return test::l1_errors(run(sc), ref);
+test::L1Errors errors_at(const std::string& scene, std::size_t n, const std::vector<std::string>& sets = {}) {
+  return test::l1_errors_at(scene, n, sets);
 }
 
 // ---- Convergence studies (slow): N = 100, 200, 400, 800 ------------------------------------------
@@ -82,13 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Study{"wilkins-early", "mhllcep", "weno3", 0.8}, Study{"wilkins-early", "hllce", "weno3", 0.8},
                       Study{"wilkins-early", "mhllcep", "first-order", 0.4},
                       Study{"wilkins-early", "hllce", "first-order", 0.4}),
-    [](const ::testing::TestParamInfo<Study>& param_info) {
-      const Study& p = param_info.param;
-      std::string n = std::string(p.scene) + "_" + p.riemann + "_" + p.reconstruction;
-      for (char& ch : n)
-        if (ch == '-') ch = '_';
-      return n;
-    });
+    test::scene_case_name<Study>);
 
 }  // namespace
 }  // namespace ep1d::scheme

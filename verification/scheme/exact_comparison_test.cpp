@@ -17,13 +17,8 @@
 namespace ep1d::scheme {
 namespace {
 
-test::L1Errors errors_at(const std::string& scene, std::size_t n, std::vector<std::string> sets = {}) {
-  io::Json doc = io::read_json_file(test::scene_path(scene));
-  for (const auto& s : sets) io::apply_set(doc, s);
-  Scene sc = io::parse_scene(doc);
-  scale_cells(sc, n);
-  const auto ref = test::exact_reference(sc);
-  return test::l1_errors(run(sc), ref);
+test::L1Errors errors_at(const std::string& scene, std::size_t n, const std::vector<std::string>& sets = {}) {
+  return test::l1_errors_at(scene, n, sets);
 }
 
 // ---- At N = 400 the paper's scheme beats the authors' code (issue 4; the bounds are the authors'

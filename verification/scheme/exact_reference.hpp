@@ -14,6 +14,7 @@
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/scheme/run.hpp"
 #include "ep1d/scheme/scene.hpp"
+#include "scheme_test_support.hpp"
 
 namespace ep1d::test {
 
@@ -53,6 +54,12 @@ inline L1Errors l1_errors(const scheme::RunResult& r, const ExactReference& ref)
   L1Errors e;
   for (int k = 0; k < 4; ++k) e.q[k] = harness::error_norms(*num[k], ex[k], c.dx).L1;
   return e;
+}
+
+/// L1 errors of a scene (with overrides) at N cells against its exact solution.
+inline L1Errors l1_errors_at(const std::string& scene, std::size_t n, std::span<const std::string> sets) {
+  scheme::Scene sc = load_scene(scene, sets, n);
+  return l1_errors(scheme::run(sc), exact_reference(sc));
 }
 
 }  // namespace ep1d::test
