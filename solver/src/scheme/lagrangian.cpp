@@ -65,6 +65,7 @@ struct LagrangianScheme::Impl {
       S.rho_[i] = rho;
       S.u_[i] = u;
       S.p_[i] = pressure(m.eos, rho, e);
+      S.rho_energy_[i] = mesh.energy[i] / dx;
     }
   }
 
@@ -134,66 +135,84 @@ struct LagrangianScheme::Impl {
   }
 
   template <LinearEos E, WenoWeights W, ReconVariables V>
-  static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg, WenoTag<W, V>) {
+  [[gnu::flatten]] static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
+                                           WenoTag<W, V>) {
+    // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
     const State ghost_l = segment_ghost(S, m, seg, true);
     const State ghost_r = segment_ghost(S, m, seg, false);
-    const Mesh& mesh = S.mesh_;
-    for (std::size_t i = seg.begin; i < seg.end; ++i) {
-      // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
-      const State wm = i == seg.begin ? ghost_l : cell(S, i - 1);
-      const State w0 = cell(S, i);
-      const State wp = i + 1 == seg.end ? ghost_r : cell(S, i + 1);
-      if constexpr (V == ReconVariables::primitive) {
-        // Component-wise WENO3 in (rho, u, p, s).
-        const State minus{weno3<W>(wp.rho, w0.rho, wm.rho), weno3<W>(wp.u, w0.u, wm.u), weno3<W>(wp.p, w0.p, wm.p),
-                          weno3<W>(wp.s, w0.s, wm.s)};
-        const State plus{weno3<W>(wm.rho, w0.rho, wp.rho), weno3<W>(wm.u, w0.u, wp.u), weno3<W>(wm.p, w0.p, wp.p),
-                         weno3<W>(wm.s, w0.s, wp.s)};
-        store_faces(S, m, i, minus, plus);
-      } else {
+    if constexpr (V == ReconVariables::primitive) {
+      // Component-wise WENO3 in (rho, u, p, s), on a sliding three-cell window.
+      const auto v_of = [](const State& w) {
+        Arr4 v;
+        v << w.rho, w.u, w.p, w.s;
+        return v;
+      };
+      Arr4 vm = v_of(ghost_l), v0 = v_of(cell(S, seg.begin));
+      for (std::size_t i = seg.begin; i < seg.end; ++i) {
+        const Arr4 vp = v_of(i + 1 == seg.end ? ghost_r : cell(S, i + 1));
+        const FacePair f = weno3_faces<W>(vm, v0, vp);
+        store_faces(S, m, i, State{f.minus[0], f.minus[1], f.minus[2], f.minus[3]},
+                    State{f.plus[0], f.plus[1], f.plus[2], f.plus[3]});
+        vm = v0;
+        v0 = vp;
+      }
+    } else {
+      // Q = (rho, rho u, rho E, s) of a real cell from the stored totals (no EOS call); of a ghost
+      // from its primitive state (own EOS).
+      const auto q_real = [&](std::size_t k) {
+        Arr4 q;
+        q << S.rho_[k], S.rho_[k] * S.u_[k], S.rho_energy_[k], S.mesh_.s[k];
+        return q;
+      };
+      const auto q_ghost = [&](const State& w) { return Arr4(conserved(m, w).array()); };
+      Arr4 qm = q_ghost(ghost_l), q0 = q_real(seg.begin);
+      for (std::size_t i = seg.begin; i < seg.end; ++i) {
+        const Arr4 qp = i + 1 == seg.end ? q_ghost(ghost_r) : q_real(i + 1);
         // Step 2a (4.7): W = L_i Q for the three stencil cells, L_i from the state of cell i. WENO3 is
         // invariant under adding a constant, so the fields are taken relative to cell i,
         // dW_k = L_i (Q_k - Q_i): the same reconstruction, without the cancellation of projecting
         // absolute values (uniform data then reproduce Q_i exactly).
-        const EigenSystem es = eigensystem(m, w0);
-        const auto q_of = [&](std::size_t k, const State& w, bool real) -> Vec4 {
-          if (!real) return conserved(m, w);
-          const double E_spec = mesh.energy[k] / mesh.mass[k];
-          return Vec4(w.rho, w.rho * w.u, w.rho * E_spec, w.s);
-        };
-        const Vec4 q0 = q_of(i, w0, true);
-        const Vec4 cm = es.left * (q_of(i - 1, wm, i != seg.begin) - q0);
-        const Vec4 cp = es.left * (q_of(i + 1, wp, i + 1 != seg.end) - q0);
-        // Step 2b: WENO3 on each characteristic field.
-        Vec4 c_minus, c_plus;
-        for (int k = 0; k < 4; ++k) {
-          c_minus[k] = weno3<W>(cp[k], 0.0, cm[k]);
-          c_plus[k] = weno3<W>(cm[k], 0.0, cp[k]);
-        }
+        const CharacteristicBasis b = characteristic_basis(m, cell(S, i));
+        const Arr4 cm = b.to_characteristic(qm - q0);
+        const Arr4 cp = b.to_characteristic(qp - q0);
+        // Step 2b: WENO3 on each characteristic field (both faces of the cell at once).
+        const FacePair f = weno3_faces<W>(cm, Arr4::Zero(), cp);
         // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
-        store_faces(S, m, i, primitive(m, Vec4(q0 + es.right * c_minus)), primitive(m, Vec4(q0 + es.right * c_plus)));
+        store_faces(S, m, i, primitive(m, Arr4(q0 + b.from_characteristic(f.minus))),
+                    primitive(m, Arr4(q0 + b.from_characteristic(f.plus))));
+        qm = q0;
+        q0 = qp;
       }
     }
   }
 
   // ---- Step 3: the Riemann problems at the nodes -------------------------------------------------
-  template <class Solver, LinearEos EL, LinearEos ER>
-  static void solve_node(LagrangianScheme& S, const Solver& solver, const Medium<EL>& ml, const Medium<ER>& mr,
-                         std::size_t f) {
-    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, S.options_.wave_speeds);
+  template <class Solver, class Speeds, LinearEos EL, LinearEos ER>
+  EP1D_INLINE static void solve_node(LagrangianScheme& S, const Solver& solver, Speeds ws, const Medium<EL>& ml,
+                                     const Medium<ER>& mr, std::size_t f) {
+    // Only u* and sigma* are read: the solver is inlined, so its diagnostic star states are not computed.
+    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, ws);
     S.u_star_[f] = r.u_star;
     S.sigma_left_[f] = r.sigma_star;
     S.sigma_right_[f] = r.sigma_star_right;
   }
 
+  /// The faces inside one segment (one material): the hot loop, statically typed end to end.
+  template <class Solver, class Speeds, LinearEos E>
+  [[gnu::flatten]] static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
+                                                   const Medium<E>& m, const Segment& seg) {
+    for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, ws, m, m, f);
+  }
+
   /// A boundary node (not periodic). `left`: node 0 (the cell is to its right), else node N.
-  template <class Solver, LinearEos E>
-  static void boundary_node(LagrangianScheme& S, const Solver& solver, const Medium<E>& m, bool left) {
+  template <class Solver, class Speeds, LinearEos E>
+  static void boundary_node(LagrangianScheme& S, const Solver& solver, Speeds speeds, const Medium<E>& m,
+                            bool left) {
     const std::size_t n = S.mesh_.cells();
     const std::size_t f = left ? 0 : n;
     const Boundary& b = left ? S.left_ : S.right_;
     const State w = left ? S.face_right_[0] : S.face_left_[n];
-    const WaveSpeeds ws = S.options_.wave_speeds;
+    const WaveSpeeds ws = speeds;
     double u_star = 0.0, sigma = 0.0;
     switch (b.kind) {
       case BoundaryKind::piston:
@@ -201,7 +220,7 @@ struct LagrangianScheme::Impl {
         // The node velocity is imposed; sigma* from the Riemann problem against the mirror state.
         State g = w;
         g.u = 2.0 * b.u - w.u;
-        const RiemannResult r = left ? solver(g, w, m, m, ws) : solver(w, g, m, m, ws);
+        const RiemannResult r = left ? solver(g, w, m, m, speeds) : solver(w, g, m, m, speeds);
         u_star = b.u;
         sigma = left ? r.sigma_star_right : r.sigma_star;
         break;
@@ -219,7 +238,7 @@ struct LagrangianScheme::Impl {
         break;
       }
       case BoundaryKind::transmissive: {
-        const RiemannResult r = solver(w, w, m, m, ws);
+        const RiemannResult r = solver(w, w, m, m, speeds);
         u_star = r.u_star;
         sigma = left ? r.sigma_star_right : r.sigma_star;
         break;
@@ -231,8 +250,8 @@ struct LagrangianScheme::Impl {
     S.sigma_right_[f] = sigma;
   }
 
-  template <class Solver, class Recon>
-  static void evaluate(LagrangianScheme& S, const Solver& solver, Recon recon) {
+  template <class Solver, class Speeds, class Recon>
+  static void evaluate(LagrangianScheme& S, const Solver& solver, Speeds ws, Recon recon) {
     Mesh& mesh = S.mesh_;
     const std::size_t n = mesh.cells();
     const auto& segs = mesh.segments;
@@ -243,26 +262,23 @@ struct LagrangianScheme::Impl {
       with_medium(S.materials_[seg.material], [&](const auto& m) { reconstruct(S, m, seg, recon); });
     // Step 3a: faces inside a segment (one material).
     for (const Segment& seg : segs)
-      with_medium(S.materials_[seg.material], [&](const auto& m) {
-        for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, m, m, f);
-      });
+      with_medium(S.materials_[seg.material], [&](const auto& m) { solve_segment_faces(S, solver, ws, m, seg); });
     // Step 3b: interfaces (4.1.3): the Riemann solver with the two materials.
     for (std::size_t k = 0; k + 1 < segs.size(); ++k)
       with_media(S.materials_[segs[k].material], S.materials_[segs[k + 1].material],
-                 [&](const auto& ml, const auto& mr) { solve_node(S, solver, ml, mr, segs[k].end); });
+                 [&](const auto& ml, const auto& mr) { solve_node(S, solver, ws, ml, mr, segs[k].end); });
     // Step 3c: the boundaries.
     if (S.periodic_) {
       with_media(S.materials_[mesh.material[n - 1]], S.materials_[mesh.material[0]],
                  [&](const auto& ml, const auto& mr) {
-                   const RiemannResult r =
-                       solver(S.face_left_[n], S.face_right_[0], ml, mr, S.options_.wave_speeds);
+                   const RiemannResult r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
                    S.u_star_[0] = S.u_star_[n] = r.u_star;
                    S.sigma_left_[0] = S.sigma_left_[n] = r.sigma_star;
                    S.sigma_right_[0] = S.sigma_right_[n] = r.sigma_star_right;
                  });
     } else {
-      with_medium(S.materials_[mesh.material[0]], [&](const auto& m) { boundary_node(S, solver, m, true); });
-      with_medium(S.materials_[mesh.material[n - 1]], [&](const auto& m) { boundary_node(S, solver, m, false); });
+      with_medium(S.materials_[mesh.material[0]], [&](const auto& m) { boundary_node(S, solver, ws, m, true); });
+      with_medium(S.materials_[mesh.material[n - 1]], [&](const auto& m) { boundary_node(S, solver, ws, m, false); });
     }
   }
 
@@ -334,6 +350,7 @@ LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, B
   rho_.resize(n);
   u_.resize(n);
   p_.resize(n);
+  rho_energy_.resize(n);
   face_left_.resize(n + 1);
   face_right_.resize(n + 1);
   u_star_.assign(n + 1, 0.0);
@@ -374,7 +391,9 @@ double LagrangianScheme::stable_dt(std::size_t step_index, double t) const {
 
 void LagrangianScheme::evaluate_nodes() {
   with_riemann_solver(options_.riemann, [&](auto solver) {
-    with_reconstruction(options_, [&](auto recon) { Impl::evaluate(*this, solver, recon); });
+    with_wave_speeds(options_.wave_speeds, [&](auto ws) {
+      with_reconstruction(options_, [&](auto recon) { Impl::evaluate(*this, solver, ws, recon); });
+    });
   });
 }
 
@@ -386,12 +405,15 @@ void LagrangianScheme::step(double dt) {
   work0_ = work_;
   const std::span<const ShuOsherStage> stages =
       options_.time == TimeIntegrator::euler ? std::span<const ShuOsherStage>(kEuler) : std::span<const ShuOsherStage>(kSsprk3);
+  // Dispatch once per step: solver x wave speeds x reconstruction become types for the sweeps.
   with_riemann_solver(options_.riemann, [&](auto solver) {
-    with_reconstruction(options_, [&](auto recon) {
-      for (const ShuOsherStage& st : stages) {
-        Impl::evaluate(*this, solver, recon);
-        Impl::update(*this, dt, st);
-      }
+    with_wave_speeds(options_.wave_speeds, [&](auto ws) {
+      with_reconstruction(options_, [&](auto recon) {
+        for (const ShuOsherStage& st : stages) {
+          Impl::evaluate(*this, solver, ws, recon);
+          Impl::update(*this, dt, st);
+        }
+      });
     });
   });
 }

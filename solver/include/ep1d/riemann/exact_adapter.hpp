@@ -15,9 +15,9 @@ namespace ep1d {
 
 struct ExactSolver {
   static constexpr std::string_view name = "exact";
-  template <LinearEos EL, LinearEos ER>
+  template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
   [[nodiscard]] RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
-                                         WaveSpeeds /*ignored: the exact solver needs no estimate*/) const {
+                                         Strategy /*ignored: the exact solver needs no estimate*/) const {
     return exact_riemann_result(l, r, to_material(ml), to_material(mr));
   }
 };

@@ -19,7 +19,7 @@
 namespace ep1d {
 
 template <LinearEos EL, LinearEos ER>
-[[nodiscard]] RiemannResult hllce_solve(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
+[[nodiscard]] EP1D_INLINE RiemannResult hllce_solve(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
                                         SpeedPair speeds) noexcept {
   RiemannResult out;
   // Step 1 (NOTES 3.1): wave speeds and mass fluxes A_K = rho_K (lambda_K - u_K).
@@ -64,10 +64,12 @@ template <LinearEos EL, LinearEos ER>
 
 struct HllceSolver {
   static constexpr std::string_view name = "hllce";
-  template <LinearEos EL, LinearEos ER>
-  [[nodiscard]] RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
-                                         WaveSpeeds strategy) const {
-    if (strategy == WaveSpeeds::exact_shock) return hllce_exact_shock(l, r, to_material(ml), to_material(mr));
+  /// `Strategy`: WaveSpeeds, or WaveSpeedsTag<S> to fix it at compile time (wave_speeds.hpp).
+  template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
+  [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
+                                                     const Medium<ER>& mr, Strategy strategy) const {
+    if (WaveSpeeds(strategy) == WaveSpeeds::exact_shock)
+      return hllce_exact_shock(l, r, to_material(ml), to_material(mr));
     return hllce_solve(l, r, ml, mr, estimate_wave_speeds(l, r, ml, mr, strategy));
   }
 };

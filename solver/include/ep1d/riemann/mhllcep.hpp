@@ -48,22 +48,30 @@ concept ClassifyingSpeedPolicy = requires(const P& p) {
   { p.classification() } -> std::same_as<PlasticClassification>;
 };
 
-/// The `paper` and `plastic-aware` wave-speed strategies as an MHLLCEP speed policy.
-template <LinearEos EL, LinearEos ER>
+/// A policy whose corrector, given L~ = L and R~ = R (no plastic wave), returns exactly its predictor's
+/// speeds declares `repeats_predictor = true`; MHLLCEP then reuses Step 1 for Step 3 (bit-identical).
+template <class P>
+concept RepeatingSpeedPolicy = P::repeats_predictor;
+
+/// The `paper` and `plastic-aware` wave-speed strategies as an MHLLCEP speed policy. `Strategy` is
+/// WaveSpeeds (chosen at run time) or WaveSpeedsTag<S> (fixed at compile time: the scheme's sweeps).
+template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
 struct PaperSpeedPolicy {
+  static constexpr bool repeats_predictor = true;
   const Medium<EL>& ml;
   const Medium<ER>& mr;
-  WaveSpeeds strategy;
+  Strategy strategy;
 
   [[nodiscard]] SpeedPair predictor(const State& l, const State& r) const noexcept {
     return estimate_wave_speeds(l, r, ml, mr, strategy);  // (3.37)
   }
   [[nodiscard]] SpeedPair corrector(const State& l, const State& r, bool plastic_l, bool plastic_r) const noexcept {
     // (3.63)/(3.77)/(3.85). A yield state L~ sits on the yield surface, so plastic-aware uses c_pl there.
-    const double c_l = std::sqrt(strategy == WaveSpeeds::plastic_aware && (plastic_l || at_yield(ml, l.s))
-                                     ? plastic_sound_speed2(ml, l) : elastic_sound_speed2(ml, l));
-    const double c_r = std::sqrt(strategy == WaveSpeeds::plastic_aware && (plastic_r || at_yield(mr, r.s))
-                                     ? plastic_sound_speed2(mr, r) : elastic_sound_speed2(mr, r));
+    const bool pa = WaveSpeeds(strategy) == WaveSpeeds::plastic_aware;
+    const double c_l = std::sqrt(pa && (plastic_l || at_yield(ml, l.s)) ? plastic_sound_speed2(ml, l)
+                                                                        : elastic_sound_speed2(ml, l));
+    const double c_r = std::sqrt(pa && (plastic_r || at_yield(mr, r.s)) ? plastic_sound_speed2(mr, r)
+                                                                        : elastic_sound_speed2(mr, r));
     return davis_bounds(l.u, c_l, r.u, c_r);
   }
 };
@@ -114,10 +122,12 @@ template <LinearEos E>
 
 }  // namespace mhllcep_detail
 
-/// MHLLCEP with an explicit speed policy (see the file comment).
+/// MHLLCEP with an explicit speed policy (see the file comment). EP1D_INLINE: the scheme's face loop
+/// reads only u* and sigma*, and inlining lets the compiler drop the diagnostic star states it does
+/// not read (their EOS calls) and fold the speed strategy.
 template <LinearEos EL, LinearEos ER, class SpeedPolicy>
-[[nodiscard]] RiemannResult mhllcep_solve(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
-                                          const SpeedPolicy& speeds) noexcept {
+[[nodiscard]] EP1D_INLINE RiemannResult mhllcep_solve(const State& l, const State& r, const Medium<EL>& ml,
+                                                      const Medium<ER>& mr, const SpeedPolicy& speeds) noexcept {
   using namespace mhllcep_detail;
   RiemannResult out;
   const double e_l = internal_energy(ml.eos, l.rho, l.p);
@@ -131,18 +141,17 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
 
   // Step 1c (3.36): deviators along the elastic path; Step 2 (3.6, item 2): a side carries a plastic
   // wave when its state is inside the yield surface and the predicted star deviator is not.
-  State lt = l, rt = r;  // L~, R~ (= L, R without a plastic wave)
-  double e_lt = e_l, e_rt = e_r;
   bool yielded_hat_l = false, yielded_hat_r = false;
   bool compression_l = rho_hat_l > l.rho, compression_r = rho_hat_r > r.rho;
+  double s_hat_l = 0.0, s_hat_r = 0.0;
   if (ml.strength) {
-    const double s_hat = elastic_deviator(l.s, l.rho, rho_hat_l, ml.mu);
-    yielded_hat_l = std::abs(s_hat) >= ml.s_yield();
+    s_hat_l = elastic_deviator(l.s, l.rho, rho_hat_l, ml.mu);
+    yielded_hat_l = std::abs(s_hat_l) >= ml.s_yield();
     out.plastic_left = yielded_hat_l && !at_yield(ml, l.s);
   }
   if (mr.strength) {
-    const double s_hat = elastic_deviator(r.s, r.rho, rho_hat_r, mr.mu);
-    yielded_hat_r = std::abs(s_hat) >= mr.s_yield();
+    s_hat_r = elastic_deviator(r.s, r.rho, rho_hat_r, mr.mu);
+    yielded_hat_r = std::abs(s_hat_r) >= mr.s_yield();
     out.plastic_right = yielded_hat_r && !at_yield(mr, r.s);
   }
   if constexpr (ClassifyingSpeedPolicy<SpeedPolicy>) {
@@ -155,6 +164,39 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
     compression_l = c.compression_left;
     compression_r = c.compression_right;
   }
+
+  // Step 3d-3e (3.92)-(3.93), shared by both paths below: sigma* from the left momentum relation
+  // (equal to the right one by (3.86)); p = s - sigma on each side; e from each side's EOS.
+  const auto finish = [&](const State& lt, const State& rt, double e_lt, double e_rt, SpeedPair corr, double u_star,
+                          double rho_l, double rho_r, double s_l, double s_r) {
+    const double sigma_star = lt.sigma() - lt.rho * (corr.lambda_left - lt.u) * (u_star - lt.u);
+    const double p_l = s_l - sigma_star;
+    const double p_r = s_r - sigma_star;
+    out.yield_left = {lt.rho, lt.u, lt.p, lt.s, e_lt};
+    out.yield_right = {rt.rho, rt.u, rt.p, rt.s, e_rt};
+    out.u_star = u_star;
+    out.sigma_star = sigma_star;
+    out.sigma_star_right = sigma_star;
+    out.left_star = {rho_l, u_star, p_l, s_l, internal_energy(ml.eos, rho_l, p_l)};
+    out.right_star = {rho_r, u_star, p_r, s_r, internal_energy(mr.eos, rho_r, p_r)};
+    out.lambda_left = corr.lambda_left;
+    out.lambda_right = corr.lambda_right;
+  };
+
+  if constexpr (RepeatingSpeedPolicy<SpeedPolicy>) {
+    if (!out.plastic_left && !out.plastic_right) {
+      // Step 3 without a plastic wave: L~ = L and R~ = R, so the corrector (3.85)-(3.87) repeats the
+      // predictor (3.33)-(3.36) operation for operation; Step 3c's elastic deviators are Step 1c's.
+      // Reusing them is bit-identical and halves the work on the elastic path (the common case).
+      const double s_l = ml.strength ? radial_return(yielded_hat_l ? l.s : s_hat_l, ml.Y0) : 0.0;
+      const double s_r = mr.strength ? radial_return(yielded_hat_r ? r.s : s_hat_r, mr.Y0) : 0.0;
+      finish(l, r, e_l, e_r, pred, u_hat, rho_hat_l, rho_hat_r, s_l, s_r);
+      return out;
+    }
+  }
+
+  State lt = l, rt = r;  // L~, R~ (= L, R without a plastic wave)
+  double e_lt = e_l, e_rt = e_r;
   if (out.plastic_left) {
     // Step 2a (3.45)-(3.60): the state behind the left elastic precursor.
     const auto y = yield_state(ml, l, e_l, compression_l, -1.0);
@@ -169,8 +211,6 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
     e_rt = internal_energy(mr.eos, rt.rho, rt.p);
     out.lambda_precursor_right = y.lambda;
   }
-  out.yield_left = {lt.rho, lt.u, lt.p, lt.s, e_lt};
-  out.yield_right = {rt.rho, rt.u, rt.p, rt.s, e_rt};
 
   // Step 3a (3.85)-(3.86): corrector speeds from L~, R~, and the contact.
   const SpeedPair corr = speeds.corrector(lt, rt, out.plastic_left, out.plastic_right);
@@ -187,20 +227,7 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
     s_l = radial_return(yielded_hat_l ? lt.s : elastic_deviator(lt.s, lt.rho, rho_l, ml.mu), ml.Y0);
   if (mr.strength)
     s_r = radial_return(yielded_hat_r ? rt.s : elastic_deviator(rt.s, rt.rho, rho_r, mr.mu), mr.Y0);
-
-  // Step 3d (3.92): sigma* from the left momentum relation (equal to the right one by (3.86)).
-  const double sigma_star = lt.sigma() - lt.rho * (corr.lambda_left - lt.u) * (u_star - lt.u);
-  // Step 3e (3.93): p = s - sigma on each side; e from each side's EOS.
-  const double p_l = s_l - sigma_star;
-  const double p_r = s_r - sigma_star;
-
-  out.u_star = u_star;
-  out.sigma_star = sigma_star;
-  out.sigma_star_right = sigma_star;
-  out.left_star = {rho_l, u_star, p_l, s_l, internal_energy(ml.eos, rho_l, p_l)};
-  out.right_star = {rho_r, u_star, p_r, s_r, internal_energy(mr.eos, rho_r, p_r)};
-  out.lambda_left = corr.lambda_left;
-  out.lambda_right = corr.lambda_right;
+  finish(lt, rt, e_lt, e_rt, corr, u_star, rho_l, rho_r, s_l, s_r);
   return out;
 }
 
@@ -214,11 +241,13 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
 
 struct MhllcepSolver {
   static constexpr std::string_view name = "mhllcep";
-  template <LinearEos EL, LinearEos ER>
-  [[nodiscard]] RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
-                                         WaveSpeeds strategy) const {
-    if (strategy == WaveSpeeds::exact_shock) return mhllcep_exact_shock(l, r, to_material(ml), to_material(mr));
-    return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER>{ml, mr, strategy});
+  /// `Strategy`: WaveSpeeds, or WaveSpeedsTag<S> to fix it at compile time (wave_speeds.hpp).
+  template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
+  [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
+                                                     const Medium<ER>& mr, Strategy strategy) const {
+    if (WaveSpeeds(strategy) == WaveSpeeds::exact_shock)
+      return mhllcep_exact_shock(l, r, to_material(ml), to_material(mr));
+    return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER, Strategy>{ml, mr, strategy});
   }
 };
 

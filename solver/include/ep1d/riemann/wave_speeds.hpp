@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/options.hpp"
 #include "ep1d/core/state.hpp"
@@ -27,9 +29,25 @@ struct SpeedPair {
 
 /// Characteristic speed of one state for the chosen strategy: the elastic c, or for
 /// plastic-aware the plastic c when the state is on the yield surface.
-template <LinearEos E>
-[[nodiscard]] inline double signal_speed(const Medium<E>& m, const State& w, WaveSpeeds strategy) noexcept {
-  const bool plastic = strategy == WaveSpeeds::plastic_aware && at_yield(m, w.s);
+/// A strategy fixed at compile time, for the scheme's sweeps (dispatched once by with_wave_speeds);
+/// it converts to WaveSpeeds, so every function taking a `Strategy` accepts either.
+template <WaveSpeeds S>
+using WaveSpeedsTag = std::integral_constant<WaveSpeeds, S>;
+
+/// Calls f(WaveSpeedsTag<S>{}) for the run-time choice `ws`.
+template <class F>
+decltype(auto) with_wave_speeds(WaveSpeeds ws, F&& f) {
+  switch (ws) {
+    case WaveSpeeds::plastic_aware: return f(WaveSpeedsTag<WaveSpeeds::plastic_aware>{});
+    case WaveSpeeds::exact_shock: return f(WaveSpeedsTag<WaveSpeeds::exact_shock>{});
+    case WaveSpeeds::paper: break;
+  }
+  return f(WaveSpeedsTag<WaveSpeeds::paper>{});
+}
+
+template <LinearEos E, class Strategy = WaveSpeeds>
+[[nodiscard]] EP1D_INLINE double signal_speed(const Medium<E>& m, const State& w, Strategy strategy) noexcept {
+  const bool plastic = WaveSpeeds(strategy) == WaveSpeeds::plastic_aware && at_yield(m, w.s);
   return std::sqrt(plastic ? plastic_sound_speed2(m, w) : elastic_sound_speed2(m, w));
 }
 
@@ -38,9 +56,9 @@ template <LinearEos E>
   return {std::min({u_l - c_l, u_r - c_r, 0.0}), std::max({u_l + c_l, u_r + c_r, 0.0})};
 }
 
-template <LinearEos EL, LinearEos ER>
-[[nodiscard]] inline SpeedPair estimate_wave_speeds(const State& l, const State& r, const Medium<EL>& ml,
-                                                    const Medium<ER>& mr, WaveSpeeds strategy) noexcept {
+template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
+[[nodiscard]] EP1D_INLINE SpeedPair estimate_wave_speeds(const State& l, const State& r, const Medium<EL>& ml,
+                                                         const Medium<ER>& mr, Strategy strategy) noexcept {
   return davis_bounds(l.u, signal_speed(ml, l, strategy), r.u, signal_speed(mr, r, strategy));
 }
 

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/options.hpp"
 #include "ep1d/core/state.hpp"
@@ -60,6 +61,52 @@ template <WenoWeights W>
   return (a0 * p0 + a1 * p1) / (a0 + a1);
 }
 
+/// Four fields at once (the characteristic or primitive components of one cell), for the sweeps.
+using Arr4 = Eigen::Array<double, 4, 1>;
+
+/// The two face values of cell i, x_{i-1/2}^+ (`minus`) and x_{i+1/2}^- (`plus`).
+struct FacePair {
+  Arr4 minus, plus;
+};
+
+/// Both faces of cell i from (u_{i-1}, u_i, u_{i+1}), four fields at a time: the same weights as
+/// weno3<W> (which stays the scalar reference: reconstruction_test compares the two). The faces share
+/// the smoothness indicators, swapped: mirroring the stencil maps (q0, q1) = (u_i - u_{i-1},
+/// u_{i+1} - u_i) to (-q1, -q0). For js and liu, alpha_k = d_k / B_k with (d0, d1) = (1/3, 2/3), so
+/// the weighted sum is cross-multiplied to (B1 p0 + 2 B0 p1) / (B1 + 2 B0): one division per face.
+template <WenoWeights W>
+[[nodiscard]] EP1D_INLINE FacePair weno3_faces(const Arr4& um, const Arr4& u0, const Arr4& up) noexcept {
+  const Arr4 q0 = u0 - um, q1 = up - u0;
+  // Candidates: plus p0 = (3u_i - u_{i-1})/2, p1 = (u_i + u_{i+1})/2; minus the mirror images.
+  const Arr4 p0 = u0 + 0.5 * q0, p1 = u0 + 0.5 * q1;
+  const Arr4 p0m = u0 - 0.5 * q1, p1m = u0 - 0.5 * q0;
+  if constexpr (W == WenoWeights::z) {
+    // Don-Borges 2013 WENO-Z, eps = 1e-40: alpha_k = d_k (1 + tau / (beta_k + eps)).
+    constexpr double eps = 1e-40;
+    const Arr4 b0 = q0 * q0, b1 = q1 * q1;
+    const Arr4 tau = (b0 - b1).abs();
+    const Arr4 g0 = 1.0 + tau / (b0 + eps), g1 = 1.0 + tau / (b1 + eps);
+    return {(g1 * p0m + 2.0 * g0 * p1m) / (g1 + 2.0 * g0), (g0 * p0 + 2.0 * g1 * p1) / (g0 + 2.0 * g1)};
+  } else {
+    Arr4 B0, B1;
+    if constexpr (W == WenoWeights::js) {
+      // Jiang-Shu, eps = 1e-6: B_k = (eps + beta_k)^2, beta_0 = q0^2, beta_1 = q1^2.
+      constexpr double eps = 1e-6;
+      B0 = (eps + q0 * q0).square();
+      B1 = (eps + q1 * q1).square();
+    } else {
+      // Liu-Shen-Chen-Zeng 2018, power 1, eps = 1e-6: B_k = t_k^2 + eps.
+      constexpr double eps = 1e-6;
+      const Arr4 sum = (q0 + q1).abs();
+      const Arr4 t0 = sum - (3.0 * q0 - q1).abs();
+      const Arr4 t1 = sum - (3.0 * q1 - q0).abs();
+      B0 = t0 * t0 + eps;
+      B1 = t1 * t1 + eps;
+    }
+    return {(B0 * p0m + 2.0 * B1 * p1m) / (B0 + 2.0 * B1), (B1 * p0 + 2.0 * B0 * p1) / (B1 + 2.0 * B0)};
+  }
+}
+
 // ---- The eigensystem of J (3.3)-(3.8), corrected per NOTES item 13 ----------------------------
 
 using Vec4 = Eigen::Matrix<double, 4, 1>;
@@ -73,8 +120,8 @@ template <LinearEos E>
 }
 
 /// The primitive state of Q (own EOS): u = Q1/Q0, e = Q2/Q0 - u^2/2, p = A + B e.
-template <LinearEos E>
-[[nodiscard]] inline State primitive(const Medium<E>& m, const Vec4& q) noexcept {
+template <LinearEos E, class Q4>
+[[nodiscard]] EP1D_INLINE State primitive(const Medium<E>& m, const Q4& q) noexcept {
   const double rho = q[0];
   const double u = q[1] / rho;
   const double e = q[2] / rho - 0.5 * u * u;
@@ -101,15 +148,48 @@ template <LinearEos E>
   return j;
 }
 
-struct EigenSystem {
-  Mat4 right;   ///< columns r_1..r_4 (R of (4.8))
-  Mat4 left;    ///< rows l_1..l_4, left * right = I (L of (4.7))
-  Vec4 lambda;  ///< (u, u, u - c, u + c) (3.4)
+/// The characteristic projection of a cell in closed form: L_Q = L_V M^{-1} and R_Q = M R_V (see the
+/// file comment) applied factor by factor, each factor sparse, instead of as dense 4x4 products
+/// (about 30 flops per projection instead of 2 x 64 to form the matrices plus 16 per product).
+/// eigensystem() builds its matrices from the same coefficients; reconstruction_test checks both
+/// against each other and J R = R Lambda.
+struct CharacteristicBasis {
+  double rho, u, c, S2;
+  double shear;         ///< 4 mu / 3
+  double inv_rho;
+  double rho_over_B;    ///< rho / (dp/de): M row 3's p entry
+  double p_rho, gam;    ///< M^{-1} row 3: dp/drho at constant (rho u, rho E), and Gamma = B / rho
+  double e_rho;         ///< M row 3: d(rho E)/drho at constant (u, p)
+  double ic2, half_ic, half_irc2;
+
+  /// W = L_Q dQ.
+  [[nodiscard]] EP1D_INLINE Arr4 to_characteristic(const Arr4& dq) const noexcept {
+    // Step 1: dV = M^{-1} dQ (only the u and p rows are not the identity).
+    const double dv1 = (dq[1] - u * dq[0]) * inv_rho;
+    const double dv2 = p_rho * dq[0] + gam * (dq[2] - u * dq[1]);
+    // Step 2: W = L_V dV.
+    const double dps = half_irc2 * (dv2 - dq[3]);
+    Arr4 w;
+    w << dq[0] - ic2 * (dv2 - dq[3]), dv2 - S2 * ic2 * (dv2 - dq[3]), dps - half_ic * dv1, dps + half_ic * dv1;
+    return w;
+  }
+  /// dQ = R_Q W.
+  [[nodiscard]] EP1D_INLINE Arr4 from_characteristic(const Arr4& w) const noexcept {
+    // Step 1: dV = R_V W.
+    const double acoustic = w[2] + w[3];
+    const double dv0 = w[0] + rho * acoustic;
+    const double dv1 = c * (w[3] - w[2]);
+    const double dv2 = w[1] + rho * S2 * acoustic;
+    // Step 2: dQ = M dV.
+    Arr4 dq;
+    dq << dv0, u * dv0 + rho * dv1, e_rho * dv0 + rho * u * dv1 + rho_over_B * dv2, w[1] - shear * acoustic;
+    return dq;
+  }
 };
 
-/// Right and left eigenvectors of J at the state w of cell i (analytic; see the file comment).
+/// The basis at the state w of cell i (own EOS).
 template <LinearEos E>
-[[nodiscard]] inline EigenSystem eigensystem(const Medium<E>& m, const State& w) noexcept {
+[[nodiscard]] EP1D_INLINE CharacteristicBasis characteristic_basis(const Medium<E>& m, const State& w) noexcept {
   const LinearInE l = m.eos.linear(w.rho);
   const double rho = w.rho, u = w.u;
   const double e = (w.p - l.A) / l.B;
@@ -119,7 +199,34 @@ template <LinearEos E>
   const double shear = 4.0 * m.mu / 3.0;
   const double c2 = S2 + shear / rho;
   const double c = std::sqrt(c2);
+  return {rho,
+          u,
+          c,
+          S2,
+          shear,
+          1.0 / rho,
+          rho / l.B,
+          dp_drho_e + gam * (0.5 * u * u - e),
+          gam,
+          e + 0.5 * u * u - rho * dp_drho_e / l.B,
+          1.0 / c2,
+          0.5 / c,
+          0.5 / (rho * c2)};
+}
 
+struct EigenSystem {
+  Mat4 right;   ///< columns r_1..r_4 (R of (4.8))
+  Mat4 left;    ///< rows l_1..l_4, left * right = I (L of (4.7))
+  Vec4 lambda;  ///< (u, u, u - c, u + c) (3.4)
+};
+
+/// Right and left eigenvectors of J at the state w of cell i (analytic; see the file comment), as
+/// dense matrices built from characteristic_basis's coefficients (tests and diagnostics; the
+/// sweeps use the basis directly).
+template <LinearEos E>
+[[nodiscard]] inline EigenSystem eigensystem(const Medium<E>& m, const State& w) noexcept {
+  const CharacteristicBasis b = characteristic_basis(m, w);
+  const double rho = b.rho, u = b.u, c = b.c, S2 = b.S2, shear = b.shear;
   // Step 1: R_V, columns for lambda = u (density jump), u (p and s jump together: sigma and u
   // continuous, (3.10)), u - c, u + c.
   Mat4 rv;
@@ -128,24 +235,21 @@ template <LinearEos E>
       0.0, 1.0, rho * S2, rho * S2,
       0.0, 1.0, -shear, -shear;
   // Step 2: L_V = R_V^{-1} in closed form.
-  const double ic2 = 1.0 / c2, half_ic = 0.5 / c, half_irc2 = 0.5 / (rho * c2);
   Mat4 lv;
-  lv << 1.0, 0.0, -ic2, ic2,
-      0.0, 0.0, 1.0 - S2 * ic2, S2 * ic2,
-      0.0, -half_ic, half_irc2, -half_irc2,
-      0.0, half_ic, half_irc2, -half_irc2;
+  lv << 1.0, 0.0, -b.ic2, b.ic2,
+      0.0, 0.0, 1.0 - S2 * b.ic2, S2 * b.ic2,
+      0.0, -b.half_ic, b.half_irc2, -b.half_irc2,
+      0.0, b.half_ic, b.half_irc2, -b.half_irc2;
   // Step 3: M = dQ/dV and M^{-1} = dV/dQ.
-  const double e_rho = e + 0.5 * u * u - rho * dp_drho_e / l.B;  // d(rho E)/drho at constant (u, p)
   Mat4 mq;
   mq << 1.0, 0.0, 0.0, 0.0,
       u, rho, 0.0, 0.0,
-      e_rho, rho * u, rho / l.B, 0.0,
+      b.e_rho, rho * u, b.rho_over_B, 0.0,
       0.0, 0.0, 0.0, 1.0;
-  const double p_rho = dp_drho_e + gam * (0.5 * u * u - e);
   Mat4 mv;
   mv << 1.0, 0.0, 0.0, 0.0,
-      -u / rho, 1.0 / rho, 0.0, 0.0,
-      p_rho, -gam * u, gam, 0.0,
+      -u * b.inv_rho, b.inv_rho, 0.0, 0.0,
+      b.p_rho, -b.gam * u, b.gam, 0.0,
       0.0, 0.0, 0.0, 1.0;
   return {mq * rv, lv * mv, Vec4(u, u, u - c, u + c)};
 }
