@@ -1,6 +1,7 @@
 // WENO3 variants and the characteristic eigensystem (scheme/reconstruction.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -93,7 +94,80 @@ TEST(Weno3, NoNewExtremumAtAStep) {
   expect_no_new_extremum_at_a_step<WenoWeights::liu>();
 }
 
+template <WenoWeights W>
+void expect_faces_match_scalar_weno3(std::mt19937_64& rng) {
+  // weno3_faces (the sweeps' four-field, cross-multiplied form) against the scalar reference on
+  // random stencils spanning smooth, kinked and step-like data and magnitudes 1e-8 .. 1e9. Both
+  // compute the same convex combination with reassociated operations: the difference is round-off
+  // of the data's magnitude (bound 16 eps max|u|; measured <= 4 eps).
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = std::pow(10.0, 17.0 * (0.5 * uni(rng) + 0.5) - 8.0);
+    Arr4 um, u0, up;
+    for (int f = 0; f < 4; ++f) {
+      um[f] = scale * uni(rng);
+      u0[f] = (k % 3 == 0) ? um[f] : scale * uni(rng);  // a flat side every third stencil
+      up[f] = (k % 5 == 0) ? u0[f] + 1e-9 * scale * uni(rng) : scale * uni(rng);
+    }
+    const FacePair fp = weno3_faces<W>(um, u0, up);
+    for (int f = 0; f < 4; ++f) {
+      const double mag = std::max({std::abs(um[f]), std::abs(u0[f]), std::abs(up[f])});
+      ASSERT_NEAR(fp.plus[f], weno3<W>(um[f], u0[f], up[f]), 16 * test::kEps * mag) << name_of(W) << " plus, k=" << k;
+      ASSERT_NEAR(fp.minus[f], weno3<W>(up[f], u0[f], um[f]), 16 * test::kEps * mag) << name_of(W) << " minus, k=" << k;
+    }
+  }
+}
+
+TEST(Weno3, FourFieldFacesMatchTheScalarReference) {
+  std::mt19937_64 rng(4242);
+  expect_faces_match_scalar_weno3<WenoWeights::js>(rng);
+  expect_faces_match_scalar_weno3<WenoWeights::z>(rng);
+  expect_faces_match_scalar_weno3<WenoWeights::liu>(rng);
+}
+
 // ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------
+
+template <LinearEos E>
+void check_basis_matches_matrices(const Medium<E>& m, const State& w, std::mt19937_64& rng, const std::string& what) {
+  // The sweeps' closed-form projection (characteristic_basis) against the dense L and R of
+  // eigensystem(): the same factors, applied sparsely; differences are round-off of the products'
+  // magnitudes (bound 64 eps, as for L R = I above). In a fluid the second field (the p-s mode,
+  // coefficient 1 - S^2/c^2 = 0) carries no physics and both forms return round-off of |dp| there
+  // (measured 5e-15 against amplitudes 1e-3): it is not compared.
+  const bool fluid = !m.strength;
+  const CharacteristicBasis b = characteristic_basis(m, w);
+  const EigenSystem es = eigensystem(m, w);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int k = 0; k < 8; ++k) {
+    // A perturbation of Q of the size of its own components (1e-3 relative).
+    const Vec4 q = conserved(m, w);
+    Vec4 dq;
+    for (int f = 0; f < 4; ++f) dq[f] = 1e-3 * uni(rng) * (std::abs(q[f]) + std::abs(w.s) + 1.0);
+    const Arr4 wc = b.to_characteristic(dq.array());
+    const Vec4 wm = es.left * dq;
+    const Vec4 wscale = es.left.cwiseAbs() * dq.cwiseAbs();
+    for (int f = 0; f < 4; ++f)
+      if (!(fluid && f == 1)) EXPECT_NEAR(wc[f], wm[f], 64 * test::kEps * wscale[f]) << what << " L, field " << f;
+    const Arr4 back = b.from_characteristic(wm.array());
+    const Vec4 qm = es.right * wm;
+    const Vec4 qscale = es.right.cwiseAbs() * wm.cwiseAbs();
+    for (int f = 0; f < 4; ++f) EXPECT_NEAR(back[f], qm[f], 64 * test::kEps * qscale[f]) << what << " R, field " << f;
+  }
+}
+
+TEST(Eigensystem, ClosedFormProjectionMatchesTheMatrices) {
+  std::mt19937_64 rng(77);
+  for (const char* name : {"copper", "aluminium"}) {
+    const Material& mat = builtin_material(name);
+    for (auto regime : {test::Regime::elastic, test::Regime::at_yield_compression, test::Regime::at_yield_tension})
+      for (int k = 0; k < 10; ++k) {
+        const State w = test::random_state(rng, mat, regime, 500.0);
+        with_medium(mat, [&](const auto& m) { check_basis_matches_matrices(m, w, rng, std::string(name)); });
+      }
+  }
+  const Material air{"air", IdealGas{1.4}, Hydrodynamic{}};
+  with_medium(air, [&](const auto& m) { check_basis_matches_matrices(m, State{1.2, -300.0, 1e5, 0.0}, rng, "air"); });
+}
 
 template <LinearEos E>
 void check_eigensystem(const Medium<E>& m, const State& w, const std::string& what) {

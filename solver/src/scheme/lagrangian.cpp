@@ -111,8 +111,9 @@ struct LagrangianScheme::Impl {
   static void store_faces(LagrangianScheme& S, const Medium<E>& m, std::size_t i, State minus, State plus) noexcept {
     // minus: the state at x_{i-1/2}^+ ; plus: at x_{i+1/2}^-.
     const auto bad = [](const State& w) {
-      return !(w.rho > 0.0) || !std::isfinite(w.rho) || !std::isfinite(w.u) || !std::isfinite(w.p) ||
-             !std::isfinite(w.s);
+      // 0 x is NaN exactly when x is infinite or NaN, so `z != z` is the four isfinite tests in one.
+      const double z = 0.0 * w.rho + 0.0 * w.u + 0.0 * w.p + 0.0 * w.s;
+      return !(w.rho > 0.0) || z != z;
     };
     if (bad(minus) || bad(plus)) minus = plus = cell(S, i);  // first order in this cell
     if (m.strength) {
@@ -175,8 +176,9 @@ struct LagrangianScheme::Impl {
         const CharacteristicBasis b = characteristic_basis(m, cell(S, i));
         const Arr4 cm = b.to_characteristic(qm - q0);
         const Arr4 cp = b.to_characteristic(qp - q0);
-        // Step 2b: WENO3 on each characteristic field (both faces of the cell at once).
-        const FacePair f = weno3_faces<W>(cm, Arr4::Zero(), cp);
+        // Step 2b: WENO3 on each characteristic field (both faces of the cell at once); relative to
+        // cell i the centre value is 0, so the increments are the face values.
+        const FacePair f = weno3_increments<W>(-cm, cp);
         // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
         store_faces(S, m, i, primitive(m, Arr4(q0 + b.from_characteristic(f.minus))),
                     primitive(m, Arr4(q0 + b.from_characteristic(f.plus))));
@@ -372,8 +374,10 @@ double LagrangianScheme::stable_dt(std::size_t step_index, double t) const {
         const double rho = mesh_.mass[i] / dx;
         const double u = mesh_.momentum[i] / mesh_.mass[i];
         const double e = mesh_.energy[i] / mesh_.mass[i] - 0.5 * u * u;
-        const State w{rho, u, pressure(m.eos, rho, e), mesh_.s[i]};
-        const double c2 = elastic_sound_speed2(m, w);
+        // One EOS evaluation per cell: p and c^2 (3.5) from the same coefficients.
+        const LinearInE l = m.eos.linear(rho);
+        const State w{rho, u, l.A + l.B * e, mesh_.s[i]};
+        const double c2 = plastic_sound_speed2(l, w, e) + (4.0 / 3.0) * m.mu / rho;
         // NaN fails every comparison, so one test catches it too.
         if (!(dx > 0.0) || !(rho < rho_max) || !(c2 > 0.0) || !std::isfinite(c2) || !std::isfinite(w.p) ||
             !std::isfinite(u) || !std::isfinite(w.s)) {

@@ -95,11 +95,14 @@ template <LinearEos E>
 
 /// S^2 = a^2 - (dp/de) s / rho^2: the longitudinal speed without the shear term, i.e. the plastic
 /// sound speed c_pl^2 of NOTES section 1.
+/// The same, with the EOS coefficients l = linear(w.rho) and e already at hand (no repeated EOS work).
+[[nodiscard]] inline double plastic_sound_speed2(const LinearInE& l, const State& w, double e) noexcept {
+  return l.dA_drho + l.dB_drho * e + (w.p - w.s) * l.B / (w.rho * w.rho);
+}
 template <LinearEos E>
 [[nodiscard]] inline double plastic_sound_speed2(const Medium<E>& m, const State& w) noexcept {
   const LinearInE l = m.eos.linear(w.rho);
-  const double e = (w.p - l.A) / l.B;
-  return l.dA_drho + l.dB_drho * e + (w.p - w.s) * l.B / (w.rho * w.rho);
+  return plastic_sound_speed2(l, w, (w.p - l.A) / l.B);
 }
 
 /// Longitudinal elastic sound speed squared (3.5): c^2 = a^2 - (dp/de) s / rho^2 + 4 mu / (3 rho).

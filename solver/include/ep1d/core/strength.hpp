@@ -32,11 +32,27 @@ using Strength = std::variant<Hydrodynamic, ElasticPerfectlyPlastic>;
   return std::clamp(s, -s_yield, s_yield);
 }
 
+/// ln(rho_to / rho_from) without forming the ratio: 2 atanh(z), z = (rho_to - rho_from) / (rho_to +
+/// rho_from), summed as its series when |z| <= 1/16 (|ln| <= 0.125: every elastic path in a metal,
+/// where (4/3) mu |ln| <= 2 Y0 / 3 keeps |ln| below ~1e-2), std::log otherwise. With z^2 <= 2^-8 the
+/// terms through z^13/13 leave a remainder below 2^-56 / 15 relative, so the result is as accurate as
+/// std::log of the ratio, and more so near 1: no rounding of rho_to / rho_from (whose error, times
+/// (4/3) mu, was the mu eps scale of the log law). About a third of std::log's cost (the scheme calls
+/// it twice per face). verification/core/strength_test.cpp checks it against long-double log.
+[[nodiscard]] inline double log_ratio(double to, double from) noexcept {
+  const double z = (to - from) / (to + from);
+  if (!(std::abs(z) <= 0.0625)) return std::log(to / from);  // also NaN and non-positive inputs
+  const double z2 = z * z;
+  const double series =
+      1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11 + z2 * (1.0 / 13))))));
+  return 2.0 * z * series;
+}
+
 /// s after an elastic (no yield) density change rho_from -> rho_to (3.26):
 ///   s = s_from - (4/3) mu ln(rho_to / rho_from).
 [[nodiscard]] inline double elastic_deviator(double s_from, double rho_from, double rho_to,
                                              double shear_modulus) noexcept {
-  return s_from - (4.0 / 3.0) * shear_modulus * std::log(rho_to / rho_from);
+  return s_from - (4.0 / 3.0) * shear_modulus * log_ratio(rho_to, rho_from);
 }
 
 /// Density at which an elastic path from (rho_from, s_from) reaches s_target (inverse of (3.26)):

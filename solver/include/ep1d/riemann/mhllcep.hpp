@@ -130,8 +130,6 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
                                                       const Medium<ER>& mr, const SpeedPolicy& speeds) noexcept {
   using namespace mhllcep_detail;
   RiemannResult out;
-  const double e_l = internal_energy(ml.eos, l.rho, l.p);
-  const double e_r = internal_energy(mr.eos, r.rho, r.p);
 
   // Step 1 (3.33)-(3.37): predict the star state assuming no plastic wave (Assumption 1).
   const SpeedPair pred = speeds.predictor(l, r);
@@ -166,14 +164,15 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
   }
 
   // Step 3d-3e (3.92)-(3.93), shared by both paths below: sigma* from the left momentum relation
-  // (equal to the right one by (3.86)); p = s - sigma on each side; e from each side's EOS.
-  const auto finish = [&](const State& lt, const State& rt, double e_lt, double e_rt, SpeedPair corr, double u_star,
-                          double rho_l, double rho_r, double s_l, double s_r) {
+  // (equal to the right one by (3.86)); p = s - sigma on each side; e from each side's EOS. The
+  // energies are diagnostics: a caller that reads only u* and sigma* (the scheme) never computes them.
+  const auto finish = [&](const State& lt, const State& rt, SpeedPair corr, double u_star, double rho_l,
+                          double rho_r, double s_l, double s_r) {
     const double sigma_star = lt.sigma() - lt.rho * (corr.lambda_left - lt.u) * (u_star - lt.u);
     const double p_l = s_l - sigma_star;
     const double p_r = s_r - sigma_star;
-    out.yield_left = {lt.rho, lt.u, lt.p, lt.s, e_lt};
-    out.yield_right = {rt.rho, rt.u, rt.p, rt.s, e_rt};
+    out.yield_left = with_energy(ml, lt);
+    out.yield_right = with_energy(mr, rt);
     out.u_star = u_star;
     out.sigma_star = sigma_star;
     out.sigma_star_right = sigma_star;
@@ -190,25 +189,22 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
       // Reusing them is bit-identical and halves the work on the elastic path (the common case).
       const double s_l = ml.strength ? radial_return(yielded_hat_l ? l.s : s_hat_l, ml.Y0) : 0.0;
       const double s_r = mr.strength ? radial_return(yielded_hat_r ? r.s : s_hat_r, mr.Y0) : 0.0;
-      finish(l, r, e_l, e_r, pred, u_hat, rho_hat_l, rho_hat_r, s_l, s_r);
+      finish(l, r, pred, u_hat, rho_hat_l, rho_hat_r, s_l, s_r);
       return out;
     }
   }
 
   State lt = l, rt = r;  // L~, R~ (= L, R without a plastic wave)
-  double e_lt = e_l, e_rt = e_r;
   if (out.plastic_left) {
     // Step 2a (3.45)-(3.60): the state behind the left elastic precursor.
-    const auto y = yield_state(ml, l, e_l, compression_l, -1.0);
+    const auto y = yield_state(ml, l, internal_energy(ml.eos, l.rho, l.p), compression_l, -1.0);
     lt = y.w;
-    e_lt = internal_energy(ml.eos, lt.rho, lt.p);
     out.lambda_precursor_left = y.lambda;
   }
   if (out.plastic_right) {
     // Step 2b (3.71)-(3.74): the state behind the right elastic precursor.
-    const auto y = yield_state(mr, r, e_r, compression_r, +1.0);
+    const auto y = yield_state(mr, r, internal_energy(mr.eos, r.rho, r.p), compression_r, +1.0);
     rt = y.w;
-    e_rt = internal_energy(mr.eos, rt.rho, rt.p);
     out.lambda_precursor_right = y.lambda;
   }
 
@@ -227,7 +223,7 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
     s_l = radial_return(yielded_hat_l ? lt.s : elastic_deviator(lt.s, lt.rho, rho_l, ml.mu), ml.Y0);
   if (mr.strength)
     s_r = radial_return(yielded_hat_r ? rt.s : elastic_deviator(rt.s, rt.rho, rho_r, mr.mu), mr.Y0);
-  finish(lt, rt, e_lt, e_rt, corr, u_star, rho_l, rho_r, s_l, s_r);
+  finish(lt, rt, corr, u_star, rho_l, rho_r, s_l, s_r);
   return out;
 }
 

@@ -69,24 +69,21 @@ struct FacePair {
   Arr4 minus, plus;
 };
 
-/// Both faces of cell i from (u_{i-1}, u_i, u_{i+1}), four fields at a time: the same weights as
-/// weno3<W> (which stays the scalar reference: reconstruction_test compares the two). The faces share
-/// the smoothness indicators, swapped: mirroring the stencil maps (q0, q1) = (u_i - u_{i-1},
-/// u_{i+1} - u_i) to (-q1, -q0). For js and liu, alpha_k = d_k / B_k with (d0, d1) = (1/3, 2/3), so
-/// the weighted sum is cross-multiplied to (B1 p0 + 2 B0 p1) / (B1 + 2 B0): one division per face.
+/// Both faces of cell i as increments over u_i, four fields at a time, from the one-sided differences
+/// q0 = u_i - u_{i-1}, q1 = u_{i+1} - u_i: the same weights as weno3<W> (which stays the scalar
+/// reference: reconstruction_test compares the two). The candidates are u_i + q0/2 and u_i + q1/2
+/// for x_{i+1/2}^-; mirroring the stencil maps (q0, q1) to (-q1, -q0), so the two faces share the
+/// smoothness indicators, swapped. For js and liu, alpha_k = d_k / B_k with (d0, d1) = (1/3, 2/3),
+/// so the weighted sum is cross-multiplied: (B1 q0 + 2 B0 q1) / (2 (B1 + 2 B0)), one division a face.
 template <WenoWeights W>
-[[nodiscard]] EP1D_INLINE FacePair weno3_faces(const Arr4& um, const Arr4& u0, const Arr4& up) noexcept {
-  const Arr4 q0 = u0 - um, q1 = up - u0;
-  // Candidates: plus p0 = (3u_i - u_{i-1})/2, p1 = (u_i + u_{i+1})/2; minus the mirror images.
-  const Arr4 p0 = u0 + 0.5 * q0, p1 = u0 + 0.5 * q1;
-  const Arr4 p0m = u0 - 0.5 * q1, p1m = u0 - 0.5 * q0;
+[[nodiscard]] EP1D_INLINE FacePair weno3_increments(const Arr4& q0, const Arr4& q1) noexcept {
   if constexpr (W == WenoWeights::z) {
     // Don-Borges 2013 WENO-Z, eps = 1e-40: alpha_k = d_k (1 + tau / (beta_k + eps)).
     constexpr double eps = 1e-40;
     const Arr4 b0 = q0 * q0, b1 = q1 * q1;
     const Arr4 tau = (b0 - b1).abs();
     const Arr4 g0 = 1.0 + tau / (b0 + eps), g1 = 1.0 + tau / (b1 + eps);
-    return {(g1 * p0m + 2.0 * g0 * p1m) / (g1 + 2.0 * g0), (g0 * p0 + 2.0 * g1 * p1) / (g0 + 2.0 * g1)};
+    return {-0.5 * (g1 * q1 + 2.0 * g0 * q0) / (g1 + 2.0 * g0), 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1)};
   } else {
     Arr4 B0, B1;
     if constexpr (W == WenoWeights::js) {
@@ -103,8 +100,15 @@ template <WenoWeights W>
       B0 = t0 * t0 + eps;
       B1 = t1 * t1 + eps;
     }
-    return {(B0 * p0m + 2.0 * B1 * p1m) / (B0 + 2.0 * B1), (B1 * p0 + 2.0 * B0 * p1) / (B1 + 2.0 * B0)};
+    return {-0.5 * (B0 * q1 + 2.0 * B1 * q0) / (B0 + 2.0 * B1), 0.5 * (B1 * q0 + 2.0 * B0 * q1) / (B1 + 2.0 * B0)};
   }
+}
+
+/// Both face values of cell i from (u_{i-1}, u_i, u_{i+1}), four fields at a time.
+template <WenoWeights W>
+[[nodiscard]] EP1D_INLINE FacePair weno3_faces(const Arr4& um, const Arr4& u0, const Arr4& up) noexcept {
+  const FacePair d = weno3_increments<W>(u0 - um, up - u0);
+  return {u0 + d.minus, u0 + d.plus};
 }
 
 // ---- The eigensystem of J (3.3)-(3.8), corrected per NOTES item 13 ----------------------------
