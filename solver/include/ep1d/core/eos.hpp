@@ -48,8 +48,14 @@ struct MieGruneisen {
     const double d = eta - hugoniot_slope * (eta - 1.0);
     return (eta + (hugoniot_slope - gamma0) * (eta - 1.0)) / (d * d * d);
   }
+  /// f and f' share eta - 1 and one reciprocal of the denominator (the kernels' most frequent call).
   [[nodiscard]] LinearInE linear(double rho) const noexcept {
-    return {rho0 * a0 * a0 * f(rho), rho0 * gamma0, a0 * a0 * df_deta(rho), 0.0};
+    const double eta = rho / rho0;
+    const double x = eta - 1.0;
+    const double inv_d = 1.0 / (eta - hugoniot_slope * x);
+    const double inv_d2 = inv_d * inv_d;
+    return {rho0 * a0 * a0 * (x * (eta - 0.5 * gamma0 * x)) * inv_d2, rho0 * gamma0,
+            a0 * a0 * (eta + (hugoniot_slope - gamma0) * x) * (inv_d2 * inv_d), 0.0};
   }
   [[nodiscard]] double rho_max() const noexcept {
     return hugoniot_slope > 1.0 ? rho0 * hugoniot_slope / (hugoniot_slope - 1.0)
