@@ -285,6 +285,33 @@ struct LagrangianScheme::Impl {
   }
 
   // ---- Step 4: one Shu-Osher stage U = a U0 + b (U + dt L(U)) (4.19)-(4.21) ---------------------
+  /// The cells of one segment. The physics is a template choice made once per segment: a fluid
+  /// segment has no stress update at all; a solid one the rate form (4.15) or the exact-log form.
+  enum class Deviator { none, rate, exact_log };
+  template <Deviator D>
+  static void update_segment(LagrangianScheme& S, const Segment& seg, double dt, ShuOsherStage st, double k43mu,
+                             double y0) {
+    Mesh& mesh = S.mesh_;
+    const double a = st.a, b = st.b;
+    for (std::size_t i = seg.begin; i < seg.end; ++i) {
+      // (4.4)-(4.5): d(m u)/dt = sigma*_{i+1/2} - sigma*_{i-1/2}, d(m E)/dt = (sigma* u*)_{i+1/2} - (sigma* u*)_{i-1/2};
+      // each cell takes the stress on its own side of the contact.
+      const double sr = S.sigma_left_[i + 1], sl = S.sigma_right_[i];
+      const double ur = S.u_star_[i + 1], ul = S.u_star_[i];
+      const double dmom = sr - sl;
+      const double de = sr * ur - sl * ul;
+      mesh.momentum[i] = a * S.momentum0_[i] + b * (mesh.momentum[i] + dt * dmom);
+      mesh.energy[i] = a * S.energy0_[i] + b * (mesh.energy[i] + dt * de);
+      if constexpr (D != Deviator::none) {
+        // (4.15) rate form, or the exact-log form over the Euler sub-step dx -> dx + dt du.
+        const double du_dx = (ur - ul) / (mesh.x[i + 1] - mesh.x[i]);
+        const double ds = D == Deviator::exact_log ? k43mu * std::log1p(dt * du_dx) : k43mu * dt * du_dx;
+        // The radial return (3.40) after every stage.
+        mesh.s[i] = radial_return(a * S.s0_[i] + b * (mesh.s[i] + ds), y0);
+      }
+    }
+  }
+
   static void update(LagrangianScheme& S, double dt, ShuOsherStage st) {
     Mesh& mesh = S.mesh_;
     const std::size_t n = mesh.cells();
@@ -292,26 +319,14 @@ struct LagrangianScheme::Impl {
     const bool log_update = S.options_.stress_update == StressUpdate::exact_log;
     for (const Segment& seg : mesh.segments) {
       const Material& mat = S.materials_[seg.material];
-      const bool strength = S.any_strength_ && mat.has_strength();
       const double k43mu = (4.0 / 3.0) * mat.shear_modulus();
       const double y0 = mat.yield_strength();
-      for (std::size_t i = seg.begin; i < seg.end; ++i) {
-        // (4.4)-(4.5): d(m u)/dt = sigma*_{i+1/2} - sigma*_{i-1/2}, d(m E)/dt = (sigma* u*)_{i+1/2} - (sigma* u*)_{i-1/2};
-        // each cell takes the stress on its own side of the contact.
-        const double sr = S.sigma_left_[i + 1], sl = S.sigma_right_[i];
-        const double ur = S.u_star_[i + 1], ul = S.u_star_[i];
-        const double dmom = sr - sl;
-        const double de = sr * ur - sl * ul;
-        mesh.momentum[i] = a * S.momentum0_[i] + b * (mesh.momentum[i] + dt * dmom);
-        mesh.energy[i] = a * S.energy0_[i] + b * (mesh.energy[i] + dt * de);
-        if (strength) {
-          // (4.15) rate form, or the exact-log form over the Euler sub-step dx -> dx + dt du.
-          const double du_dx = (ur - ul) / (mesh.x[i + 1] - mesh.x[i]);
-          const double ds = log_update ? k43mu * std::log1p(dt * du_dx) : k43mu * dt * du_dx;
-          // The radial return (3.40) after every stage.
-          mesh.s[i] = radial_return(a * S.s0_[i] + b * (mesh.s[i] + ds), y0);
-        }
-      }
+      if (!mat.has_strength())
+        update_segment<Deviator::none>(S, seg, dt, st, k43mu, y0);
+      else if (log_update)
+        update_segment<Deviator::exact_log>(S, seg, dt, st, k43mu, y0);
+      else
+        update_segment<Deviator::rate>(S, seg, dt, st, k43mu, y0);
     }
     // The boundary ledger, with the same weights.
     const double bm = S.sigma_left_[n] - S.sigma_right_[0];
@@ -344,7 +359,6 @@ LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, B
   }
   for (auto& id : mesh_.material) id = canonical.at(id);
   rebuild_segments(mesh_);
-  for (const Segment& seg : mesh_.segments) any_strength_ = any_strength_ || materials_.at(seg.material).has_strength();
   x0_.resize(n + 1);
   momentum0_.resize(n);
   energy0_.resize(n);

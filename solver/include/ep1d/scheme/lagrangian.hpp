@@ -121,7 +121,6 @@ class LagrangianScheme {
   Boundary left_, right_;
   Options options_;
   bool periodic_ = false;
-  bool any_strength_ = false;  ///< false: a fluid run; the stress update is skipped entirely
 
   // Stage-start copies (U^(0) of (4.19)-(4.21)).
   std::vector<double> x0_, momentum0_, energy0_, s0_;
