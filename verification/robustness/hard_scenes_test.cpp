@@ -1,0 +1,195 @@
+// The hard scenes (issue 7; verification/scenes/hard/*.json) through the Lagrangian scheme
+// (MHLLCEP, characteristic WENO3, SSPRK3 unless a scene says otherwise). Each either runs stably
+// - reaches t_end, every value finite, density and cell size positive, mass exact, momentum and
+// energy to round-off net of the boundary ledger - and agrees with the exact solution where there
+// is one (bounded L1_rel and overshoot, harness/stability.hpp), or stops with the documented
+// blow-up diagnostic (PhysicsError: "blow-up in cell I (...) at step K, t = T: ...").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <regex>
+#include <vector>
+#include <string>
+
+#include "ep1d/harness/stability.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/harness/reference.hpp"
+#include "ep1d/scheme/run.hpp"
+#include "ep1d_test.hpp"
+#include "robustness_support.hpp"
+
+namespace ep1d {
+namespace {
+
+using harness::StabilityOutcome;
+
+void print(const StabilityOutcome& o) {
+  std::printf("%s N=%zu: %s steps %zu wall %.2f s; min rho %.6g min dx %.3g; defects mass %.1e mom %.1e energy %.1e\n",
+              o.scene.c_str(), o.cells, o.reached_t_end ? "t_end" : o.diagnostic.c_str(), o.steps, o.wall_s, o.min_rho,
+              o.min_dx, o.mass_defect_rel, o.momentum_defect_rel, o.energy_defect_rel);
+  if (o.has_exact) {
+    const char* names[] = {"rho", "u", "p", "s_xx", "sigma"};
+    for (int k = 0; k < 5; ++k)
+      std::printf("  %-5s L1_rel %.3e overshoot %.4f\n", names[k], o.l1_rel[k], o.overshoot[k]);
+  }
+}
+
+/// What every run that reaches t_end must satisfy.
+void expect_stable(const StabilityOutcome& o) {
+  ASSERT_TRUE(o.reached_t_end) << o.diagnostic;
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_GT(o.min_rho, 0.0);
+  EXPECT_GT(o.min_dx, 0.0);
+  // Mass: cell masses are never written, the sums are the same sum.
+  EXPECT_EQ(o.mass_defect_rel, 0.0);
+  // Momentum and energy: round-off, eps * steps * (largest term); measured <= 3e-15 on every hard
+  // scene (the long Wilkins run, 10^4 steps, included: see its test). 1e-12 as in
+  // verification/scheme/conservation_test.cpp: a missing boundary term of one step is ~1e-3.
+  EXPECT_LE(std::abs(o.momentum_defect_rel), 1e-12);
+  EXPECT_LE(std::abs(o.energy_defect_rel), 1e-12);
+}
+
+struct Case {
+  const char* scene;
+  std::vector<std::string> sets;
+  /// Measured at N = 400 (the scenes' own counts) on this branch, rho, u, p, s_xx, sigma (NaN: the
+  /// field is not checked - s_xx in a fluid). The bounds are 1.5x these, with floors of 1e-4
+  /// (L1_rel) and 2e-3 (overshoot, 0.2 % of the jump): room for round-off-level changes of the
+  /// kernels (FMA, summation order) that move a shock by a fraction of a cell, while a lost order of
+  /// accuracy or an oscillating shock fails by far more (a first-order run of the same scene has
+  /// 2-4x the L1_rel; an unlimited shock overshoots by 10-30 %).
+  std::array<double, 5> l1_measured;
+  std::array<double, 5> overshoot_measured;
+};
+constexpr double kNA = std::numeric_limits<double>::quiet_NaN();
+
+class HardScene : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HardScene, RunsStablyAndAgreesWithTheExactSolution) {
+  const Case& c = GetParam();
+  const std::vector<std::string>& sets = c.sets;
+  scheme::Scene sc = io::load_scene(test::hard_scene_path(c.scene), sets);
+  const StabilityOutcome o = harness::assess_stability(sc);
+  print(o);
+  expect_stable(o);
+  ASSERT_TRUE(o.has_exact);
+  const char* names[] = {"rho", "u", "p", "s_xx", "sigma"};
+  for (std::size_t k = 0; k < 5; ++k) {
+    if (std::isnan(c.l1_measured[k])) continue;
+    EXPECT_LE(o.l1_rel[k], std::max(1.5 * c.l1_measured[k], 1e-4)) << names[k] << " L1_rel";
+    EXPECT_LE(o.overshoot[k], std::max(1.5 * c.overshoot_measured[k], 2e-3)) << names[k] << " overshoot";
+  }
+  RecordProperty("max_overshoot", std::to_string(o.max_overshoot()));
+  RecordProperty("max_l1_rel", std::to_string(o.max_l1_rel()));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, HardScene,
+    ::testing::Values(
+        // Overdriven impacts: one shock each way (the plastic shock outruns the precursor).
+        Case{"overdriven-al-al", {}, {3.949e-3, 1.580e-3, 2.919e-3, 3.943e-2, 2.974e-3}, {0.0018, 0.0002, 0.0019, 0.0202, 0.0013}},
+        Case{"overdriven-cu-al", {}, {5.297e-4, 1.624e-3, 3.325e-3, 2.558e-2, 3.377e-3}, {0.0002, 0.0007, 0.0014, 0.0831, 0.0020}},
+        // Strong release: elastic precursors and plastic fans into ~4 GPa tension.
+        Case{"separation-cu", {}, {7.037e-3, 3.357e-3, 6.847e-3, 3.744e-2, 7.016e-3}, {0.0243, 0.0022, 0.0059, 0.0938, 0.0055}},
+        // Fluid limit: the piston without strength; the WENO3 piston start-up leaves a 6.6 % post-shock
+        // overshoot (the largest of all the hard scenes; with strength it is 1.3 %, piston-cfl09).
+        Case{"fluid-piston", {}, {5.503e-3, 5.483e-3, 5.483e-3, kNA, 5.483e-3}, {0.0654, 0.0656, 0.0661, kNA, 0.0661}},
+        Case{"sod", {}, {1.766e-3, 2.986e-3, 1.646e-3, kNA, 1.646e-3}, {0.0005, 0.0006, 0.0007, kNA, 0.0007}},
+        Case{"toro-1", {}, {1.781e-3, 3.031e-3, 1.658e-3, kNA, 1.658e-3}, {0.0006, 0.0007, 0.0008, kNA, 0.0008}},
+        // Toro 2 (the 123 problem) blows up with the default characteristic WENO3 (see
+        // Toro2WithCharacteristicWeno3StopsWithTheDiagnostic); with primitive variables it runs.
+        Case{"toro-2", {"scheme.variables=primitive"}, {2.579e-3, 1.341e-2, 4.119e-3, kNA, 4.119e-3}, {0.0005, 0.0001, 0.0006, kNA, 0.0006}},
+        Case{"toro-3", {}, {7.796e-4, 2.420e-3, 1.029e-3, kNA, 1.029e-3}, {0.0125, 0.0045, 0.0009, kNA, 0.0009}},
+        Case{"toro-4", {}, {8.885e-4, 2.511e-3, 1.079e-3, kNA, 1.079e-3}, {0.0064, 0.0106, 0.0009, kNA, 0.0009}},
+        // Toro 5: the density overshoots by 8 % at the contact (the Lagrangian scheme's start-up error of
+        // two colliding shocks).
+        Case{"toro-5", {}, {2.023e-3, 1.287e-3, 1.581e-3, kNA, 1.581e-3}, {0.0817, 0.0000, 0.0067, kNA, 0.0067}},
+        // Extreme impedance ratio (~3000): ideal gas against copper. The velocity jump is small (the
+        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 16 % of it (0.38
+        // m/s, cell 87). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
+        Case{"gas-drives-copper", {}, {2.180e-6, 1.318e-2, 3.030e-3, 4.337e-3, 4.339e-3}, {0.0000, 0.1611, 0.0265, 0.0654, 0.0651}},
+        Case{"piston-cfl09", {}, {7.035e-3, 6.501e-3, 7.060e-3, 2.439e-2, 6.987e-3}, {0.0102, 0.0117, 0.0130, 0.0495, 0.0133}}),
+    [](const ::testing::TestParamInfo<Case>& p) {
+      std::string n = p.param.scene;
+      if (!p.param.sets.empty()) n += "_primitive";
+      for (char& ch : n)
+        if (ch == '-') ch = '_';
+      return n;
+    });
+
+// ---- Scenes that stop: the documented blow-up diagnostic (error.hpp, CONVENTIONS "Errors"). ----
+
+struct Diagnostic {
+  std::size_t cell = 0, step = 0;
+  std::string material;
+};
+
+/// Parses "blow-up in cell I (MATERIAL, x = X) at step K, t = T: ..." (scheme/lagrangian.cpp).
+Diagnostic parse_diagnostic(const std::string& what) {
+  static const std::regex re(R"(blow-up in cell ([0-9]+) \(([^,]+), x = [^)]*\) at step ([0-9]+), t = [0-9.eE+-]+: )");
+  std::smatch m;
+  if (!std::regex_search(what, m, re)) {
+    ADD_FAILURE() << "not the documented blow-up diagnostic: " << what;
+    return {};
+  }
+  return {std::stoul(m[1]), std::stoul(m[3]), m[2]};
+}
+
+TEST(HardSceneStops, TensionBeyondTheEosStopsWithTheDiagnosticAtTheInterface) {
+  // Copper separating at -+1000 m/s: the exact solver reports cavitation (no star state before
+  // c^2 -> 0); the scheme stops at step 24 in cell 198 (measured), next to the interface between
+  // cells 199 and 200. Asserted: the diagnostic's form, a cell within 3 of the interface, no
+  // output (assess_stability returns before any output exists; the CLI test below checks files).
+  const StabilityOutcome o = harness::assess_stability(test::load_hard_scene("tension-beyond-eos"));
+  print(o);
+  ASSERT_FALSE(o.reached_t_end);
+  const Diagnostic d = parse_diagnostic(o.diagnostic);
+  EXPECT_EQ(d.material, "copper");
+  EXPECT_GE(d.cell, 196u);
+  EXPECT_LE(d.cell, 203u);
+  EXPECT_GE(d.step, 1u);
+  // The exact solver agrees that there is no solution: cavitation is a PhysicsError there too.
+  EXPECT_THROW((void)harness::exact_reference(test::load_hard_scene("tension-beyond-eos")), PhysicsError);
+}
+
+TEST(HardSceneStops, Toro2WithCharacteristicWeno3StopsWithTheDiagnostic) {
+  // Toro's test 2 (the 123 problem, p* = 0.00189) with the default options (characteristic
+  // WENO3, SSPRK3, CFL 0.5) stops at step 3 in cell 199 (measured; also at CFL 0.3 and 0.4, and with
+  // HLLCE), while first-order + Euler, primitive-variable WENO3 (HardScene toro_2_primitive) and
+  // CFL 0.1 run. A scheme limitation recorded here, not fixed (the scheme is not this suite's to
+  // edit): see reports/stability.md. Asserted: the documented diagnostic at the interface.
+  const StabilityOutcome o = harness::assess_stability(test::load_hard_scene("toro-2"));
+  print(o);
+  ASSERT_FALSE(o.reached_t_end);
+  const Diagnostic d = parse_diagnostic(o.diagnostic);
+  EXPECT_EQ(d.material, "gas");
+  EXPECT_GE(d.cell, 196u);
+  EXPECT_LE(d.cell, 203u);
+}
+
+// ---- The long run: Wilkins between two walls to 50 us. ----
+
+TEST(HardSceneLongRun, WilkinsBetweenWallsConservesEnergyToRoundOff) {
+  const scheme::Scene sc = test::load_hard_scene("wilkins-walls");
+  const StabilityOutcome o = harness::assess_stability(sc);
+  print(o);
+  expect_stable(o);
+  const scheme::RunResult r = scheme::run(sc);
+  // ~5400 steps: the shock crosses the 45 mm target (~6.5 km/s) about 7 times, the flyer's release
+  // many more; the left wall pulls the flyer into ~9 GPa tension at the start.
+  EXPECT_GT(r.steps, 4000u);
+  // Walls do no work (u* = 0 exactly), so the energy ledger is exactly zero and the total energy
+  // itself is conserved: to round-off eps * steps (each step adds N flux differences, rounded).
+  // Measured 3.0e-13 relative after 5442 steps; bound 4 eps steps = 4.8e-12.
+  EXPECT_EQ(r.boundary_work.energy, 0.0);
+  EXPECT_EQ(r.final.mass, r.initial.mass);  // no mass drift: bit for bit
+  const double de = std::abs(r.final.energy - r.initial.energy) / r.initial.energy;
+  std::printf("wilkins-walls: %zu steps, relative energy change %.2e, momentum %.6g -> %.6g (wall impulse %.6g)\n",
+              r.steps, de, r.initial.momentum, r.final.momentum, r.boundary_work.momentum);
+  EXPECT_LE(de, 4.0 * test::kEps * double(r.steps));
+}
+
+}  // namespace
+}  // namespace ep1d
