@@ -30,12 +30,13 @@ int cmd_exact(std::span<const std::string> argv) {
   scheme::Scene scene = io::load_scene(file, sets);
   if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
   harness::ExactReference ref;
+  harness::ExactOnMesh ex;
   try {
     ref = harness::exact_reference(scene);
+    ex = harness::exact_on_mesh(ref, scene, scene.t_end);  // builds the mesh: per-cell input checks
   } catch (const InputError& e) {
     throw e.in_file(file);
   }
-  const harness::ExactOnMesh ex = harness::exact_on_mesh(ref, scene, scene.t_end);
   io::OrderedJson out;
   out["scene"] = scene.name;
   out["solver"] = "exact";

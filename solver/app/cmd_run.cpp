@@ -64,7 +64,14 @@ int cmd_run(std::span<const std::string> argv) {
     progress.emplace(scene.t_end);
     control.on_step = [&](std::size_t step, double t) { (*progress)(step, t); };
   }
-  const scheme::RunResult result = scheme::run(scene, control);
+  // Varying initial data are checked cell by cell when the mesh is built (scheme/mesh.cpp): those
+  // InputErrors name the layer but not the file, so the file is added here.
+  scheme::RunResult result;
+  try {
+    result = scheme::run(scene, control);
+  } catch (const InputError& e) {
+    throw e.in_file(file);
+  }
   const std::string text = io::run_to_json(result).dump() + "\n";
   if (const auto out = args.value("out"))
     io::write_file_atomic(*out, text);

@@ -107,7 +107,8 @@ double require_greater(double v, double bound, const std::string& path) {
 Json parse_json_text(std::string_view text, const std::string& what) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for numbers beyond double (1e400): both are bad input.
     throw InputError(what, std::string("malformed JSON: ") + e.what());
   }
 }
@@ -119,7 +120,8 @@ Json read_json_file(const std::string& filename) {
   ss << in.rdbuf();
   try {
     return Json::parse(ss.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for numbers beyond double (1e400): both are bad input.
     throw InputError("", filename + ": malformed JSON: " + e.what());
   }
 }
