@@ -6,5 +6,5 @@ ep1d_add_gtest(ep1d_robustness_tests
 # Bad input through the real `ep1d run` / `ep1d riemann` (exit 2, file + JSON path + expectation,
 # nothing written), determinism and atomic outputs.
 ep1d_add_gtest(ep1d_robustness_io_tests
-  SOURCES bad_input_test.cpp
+  SOURCES bad_input_test.cpp determinism_test.cpp
   LABELS robustness cli)
