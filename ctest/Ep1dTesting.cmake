@@ -1,5 +1,6 @@
 # ep1d test registration: one function per kind of test, so labels, timeouts and discovery are
-# uniform. Labels (the CI tiers): unit riemann exact scheme scenes convergence golden cli slow fuzz.
+# uniform. Labels (the CI tiers): unit riemann exact scheme scenes convergence golden cli robustness slow
+# fuzz (fuzz: only in the `fuzz` preset's build, verification/fuzz).
 #   ctest --preset fast     everything but `slow` (pre-commit; <= 60 s on 2 cores)
 #   ctest --preset release  the full suite (the README's test command)
 include(GoogleTest)

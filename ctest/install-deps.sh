@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ clang        # toolchain (clang: libFuzzer targets)
+  libclang-rt-14-dev                 # libFuzzer + the clang sanitizer runtimes (only Recommended by clang-14)
   libgtest-dev libgmock-dev          # GoogleTest
   libbenchmark-dev                   # Google Benchmark
   libeigen3-dev                      # Eigen (fixed-size 4x4 eigen-projection)
