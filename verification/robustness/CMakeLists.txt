@@ -8,3 +8,8 @@ ep1d_add_gtest(ep1d_robustness_tests
 ep1d_add_gtest(ep1d_robustness_io_tests
   SOURCES bad_input_test.cpp determinism_test.cpp
   LABELS robustness cli)
+# The N = 20000 piston (~90 s of CPU) and the stability report (every hard scene): slow tier.
+ep1d_add_gtest(ep1d_robustness_slow_tests
+  SOURCES fine_piston_test.cpp stability_report_test.cpp
+  LABELS scheme robustness slow
+  TIMEOUT 900)

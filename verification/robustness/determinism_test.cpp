@@ -118,7 +118,9 @@ TEST(AtomicOutput, ABlowUpLeavesNoOutputAndNoTemporaryFile) {
 TEST(AtomicOutput, ABlowUpLeavesAnExistingOutputUntouched) {
   test::ScratchDir dir;
   dir.write("out.json", "previous result\n");
-  const auto r = test::run_cli({"run", test::hard_scene_path("toro-2"), "--out", dir.file("out.json")}, dir);
+  const auto r = test::run_cli({"run", test::hard_scene_path("tension-beyond-eos"), "--set", "layers[0].initial.u=-2000",
+                                "--set", "layers[1].initial.u=2000", "--out", dir.file("out.json")},
+                               dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.json"});
   EXPECT_EQ(slurp(dir.file("out.json")), "previous result\n");

@@ -44,8 +44,8 @@ void expect_stable(const StabilityOutcome& o) {
   EXPECT_GT(o.min_dx, 0.0);
   // Mass: cell masses are never written, the sums are the same sum.
   EXPECT_EQ(o.mass_defect_rel, 0.0);
-  // Momentum and energy: round-off, eps * steps * (largest term); measured <= 3e-15 on every hard
-  // scene (the long Wilkins run, 10^4 steps, included: see its test). 1e-12 as in
+  // Momentum and energy: round-off, growing like eps * steps; measured <= 6e-14 on the N = 400
+  // scenes (<= 1300 steps) and 3.0e-13 on the long Wilkins run (5442 steps). 1e-12 as in
   // verification/scheme/conservation_test.cpp: a missing boundary term of one step is ~1e-3.
   EXPECT_LE(std::abs(o.momentum_defect_rel), 1e-12);
   EXPECT_LE(std::abs(o.energy_defect_rel), 1e-12);

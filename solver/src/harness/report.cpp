@@ -19,6 +19,7 @@
 #include "ep1d/harness/compare.hpp"
 #include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
+#include "ep1d/harness/stability.hpp"
 #include "ep1d/harness/study.hpp"
 #include "ep1d/io/model_json.hpp"
 #include "ep1d/io/provenance.hpp"
@@ -476,6 +477,10 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     write(data / "work-precision.json", wpd.dump(1));
   }
 
+  // ---- stability.md (harness/stability.hpp: the hard scenes) ----
+  progress("hard scenes (stability.md)");
+  write(out / "stability.md", "# Stability: the hard scenes\n\n" + stamp + stability_report(spec.scenes_dir, spec.threads));
+
   // ---- index.md ----
   std::ostringstream index;
   index << "# ep1d verification report\n\n" << stamp
@@ -483,7 +488,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         << "| [accuracy.md](accuracy.md) | Table 5.1 side by side, against N = 2000 and N = 8000; convergence plot |\n"
         << "| [mhllcep-vs-hllce.md](mhllcep-vs-hllce.md) | Riemann level (paper cases, error maps, invariants) and scheme"
            " level (every scene: L1 against N, profiles, the interface σ jump) |\n"
-        << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n\n"
+        << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n"
+        << "| [stability.md](stability.md) | the hard scenes: outcome, min ρ, overshoot, error vs exact, conservation |\n\n"
         << "## Headline figures\n\n";
   for (const auto& h : headline) index << "- " << h << "\n";
   index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";

@@ -121,12 +121,12 @@ StabilityOutcome assess_stability(const scheme::Scene& scene) {
 }
 
 std::vector<StabilityCase> stability_cases() {
-  // The report's N: the scenes' own counts (400 cells), except the fine piston (20000 cells take
-  // minutes; the slow test runs it) which the report shows at 4000.
+  // The report's N: the scenes' own counts (400 cells), except the fine piston: its N = 20000
+  // (~90 s of CPU) is the slow test's; the report shows N = 10000 (~25 s).
   return {{"overdriven-al-al", 0}, {"overdriven-cu-al", 0}, {"separation-cu", 0}, {"tension-beyond-eos", 0},
           {"fluid-piston", 0},     {"sod", 0},              {"toro-1", 0},        {"toro-2", 0},
           {"toro-3", 0},           {"toro-4", 0},           {"toro-5", 0},        {"gas-drives-copper", 0},
-          {"wilkins-walls", 0},    {"piston-cfl09", 0},     {"piston-fine", 4000}};
+          {"wilkins-walls", 0},    {"piston-cfl09", 0},     {"piston-fine", 10000}};
 }
 
 std::string stability_table(const std::vector<StabilityOutcome>& outcomes) {
