@@ -6,16 +6,17 @@
 // blow-up diagnostic (PhysicsError: "blow-up in cell I (...) at step K, t = T: ...").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <regex>
-#include <vector>
 #include <string>
+#include <vector>
 
-#include "ep1d/harness/stability.hpp"
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/reference.hpp"
+#include "ep1d/harness/stability.hpp"
 #include "ep1d/scheme/run.hpp"
 #include "ep1d_test.hpp"
 #include "robustness_support.hpp"
@@ -172,11 +173,19 @@ TEST(HardSceneStops, Toro2WithCharacteristicWeno3StopsWithTheDiagnostic) {
 // ---- The long run: Wilkins between two walls to 50 us. ----
 
 TEST(HardSceneLongRun, WilkinsBetweenWallsConservesEnergyToRoundOff) {
-  const scheme::Scene sc = test::load_hard_scene("wilkins-walls");
-  const StabilityOutcome o = harness::assess_stability(sc);
-  print(o);
-  expect_stable(o);
-  const scheme::RunResult r = scheme::run(sc);
+  // One run (assess_stability would run it a second time: ~2 s here, ~30x that under ASan).
+  const scheme::RunResult r = scheme::run(test::load_hard_scene("wilkins-walls"));
+  const auto& c = r.cells;
+  for (std::size_t i = 0; i < c.rho.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(c.rho[i]) && std::isfinite(c.u[i]) && std::isfinite(c.p[i]) && std::isfinite(c.s[i]) &&
+                std::isfinite(c.e[i]))
+        << "cell " << i;
+    ASSERT_GT(c.rho[i], 0.0) << "cell " << i;
+    ASSERT_GT(c.dx[i], 0.0) << "cell " << i;
+  }
+  // Momentum: the walls' impulse is in the ledger (round-off, as expect_stable).
+  const double p_scale = std::max({std::abs(r.initial.momentum), std::abs(r.final.momentum), std::abs(r.boundary_work.momentum)});
+  EXPECT_LE(std::abs(r.final.momentum - r.initial.momentum - r.boundary_work.momentum), 1e-12 * p_scale);
   // ~5400 steps: the shock crosses the 45 mm target (~6.5 km/s) about 7 times, the flyer's release
   // many more; the left wall pulls the flyer into ~9 GPa tension at the start.
   EXPECT_GT(r.steps, 4000u);
