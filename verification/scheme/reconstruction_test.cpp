@@ -27,6 +27,7 @@ TEST(Weno3, ExactForLinearData) {
   expect_exact_on_linear_data<WenoWeights::js>();
   expect_exact_on_linear_data<WenoWeights::z>();
   expect_exact_on_linear_data<WenoWeights::liu>();
+  expect_exact_on_linear_data<WenoWeights::liu_relative>();
 }
 
 struct FaceErrors {
@@ -67,6 +68,7 @@ TEST(Weno3, OrderOnSmoothData) {
   expect_orders<WenoWeights::js>(2.5);
   expect_orders<WenoWeights::z>(2.8);
   expect_orders<WenoWeights::liu>(2.9);
+  expect_orders<WenoWeights::liu_relative>(2.9);
 }
 
 template <WenoWeights W>
@@ -91,6 +93,40 @@ TEST(Weno3, NoNewExtremumAtAStep) {
   expect_no_new_extremum_at_a_step<WenoWeights::js>();
   expect_no_new_extremum_at_a_step<WenoWeights::z>();
   expect_no_new_extremum_at_a_step<WenoWeights::liu>();
+  expect_no_new_extremum_at_a_step<WenoWeights::liu_relative>();
+}
+
+TEST(Weno3, LiuRelativeIsScaleInvariant) {
+  // liu-relative's eps is relative to the stencil's own differences, so scaling the data by k
+  // scales the face value by k (up to rounding). Data: a smooth stencil, a near-extremum, a step.
+  const double stencils[][3] = {{1.0, 1.3, 1.5}, {0.9, 1.0, 0.95}, {0.0, 0.0, 1.0}, {0.0, 1.0, 1.0}};
+  for (const auto& st : stencils) {
+    const double ref = weno3<WenoWeights::liu_relative>(st[0], st[1], st[2]);
+    for (double k : {1e-9, 1e-3, 1e6, 1e12}) {
+      const double v = weno3<WenoWeights::liu_relative>(k * st[0], k * st[1], k * st[2]);
+      EXPECT_NEAR(v, k * ref, 16 * test::kEps * k * 1.5) << "k = " << k;
+    }
+  }
+}
+
+TEST(Weno3, SmallJumpsAreLimitedOnlyWithTheRelativeEps) {
+  // The diagnosis of the piston's WENO3 orders (verification/scheme/convergence_test.cpp): the
+  // characteristic amplitudes of the piston's waves are unit-free (~ du / (2c) ~ 1e-3), so the liu
+  // weights' absolute eps = 1e-6 is comparable to or larger than the indicator 4 jump^2 and the weights
+  // fall towards the linear ones: at the top of a step the face value overshoots by 4.5 % of the jump
+  // at jump = 1e-3 (omega0 = 1/11) and by 16 % at 1e-4 (the linear weights' (1/3)(3/2) + (2/3)(1) =
+  // 7/6). liu-relative keeps the step non-oscillatory at every amplitude.
+  for (double jump : {1e-4, 1e-3}) {
+    const double liu_top = weno3<WenoWeights::liu>(0.0, jump, jump);
+    EXPECT_GT(liu_top, jump * (1 + 0.04)) << "jump " << jump;
+    const double rel_top = weno3<WenoWeights::liu_relative>(0.0, jump, jump);
+    const double rel_foot = weno3<WenoWeights::liu_relative>(0.0, 0.0, jump);
+    EXPECT_LE(rel_top, jump * (1 + 1e-6)) << "jump " << jump;  // relative weight ~ eps / 8
+    EXPECT_GE(rel_foot, -1e-6 * jump) << "jump " << jump;
+  }
+  // Uniform data stay exactly uniform (q0 = q1 = 0: the tiny floor keeps the ideal weights finite).
+  EXPECT_EQ(weno3<WenoWeights::liu_relative>(2.5, 2.5, 2.5), 2.5);
+  EXPECT_EQ(weno3<WenoWeights::liu_relative>(0.0, 0.0, 0.0), 0.0);
 }
 
 // ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------

@@ -89,6 +89,16 @@ TEST(SceneJson, CellsScaleWithLayerLength) {
   EXPECT_THROW(scheme::scale_cells(sc, 1), InputError);
 }
 
+TEST(SceneJson, WeightsAreSelectedByNameAndEchoed) {
+  // Every WENO weights variant (the registry table) parses from --set and is echoed by name.
+  for (const auto& c : choices(WenoWeights{})) {
+    scheme::Scene sc = parse_scene(with(with(with(piston(), "layers[0].cells=8"), "t_end=1e-7"),
+                                        "scheme.weights=" + std::string(c.name)));
+    EXPECT_EQ(sc.options.weights, c.value) << c.name;
+    EXPECT_EQ(run_to_json(scheme::run(sc))["options"]["weights"], c.name);
+  }
+}
+
 TEST(SceneJson, OutputEchoesEveryResolvedChoice) {
   scheme::Scene sc = parse_scene(with(with(piston(), "layers[0].cells=20"), "t_end=1e-6"));
   const OrderedJson out = run_to_json(scheme::run(sc));

@@ -35,6 +35,7 @@ void with_reconstruction(const Options& o, F&& f) {
     switch (o.weights) {
       case WenoWeights::js: return f(WenoTag<WenoWeights::js, V>{});
       case WenoWeights::z: return f(WenoTag<WenoWeights::z, V>{});
+      case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V>{});
       case WenoWeights::liu: break;
     }
     return f(WenoTag<WenoWeights::liu, V>{});

@@ -49,13 +49,21 @@ template <WenoWeights W>
     a0 = d0 * (1.0 + tau / (b0 + eps));
     a1 = d1 * (1.0 + tau / (b1 + eps));
   } else {
-    // Liu-Shen-Chen-Zeng 2018 indicators (the authors' group code): power 1, eps = 1e-6.
+    // Liu-Shen-Chen-Zeng 2018 indicators (the authors' group code): power 1.
+    //   liu:          beta_k = t_k^2 + eps, eps = 1e-6 absolute (in the units of u squared).
+    //   liu-relative: beta_k = t_k^2 + eps (q0^2 + q1^2) + tiny, eps = 1e-6, tiny = 1e-200: eps
+    //                 relative to the stencil's own differences, so the weights depend on the
+    //                 shape of the data only, not on its units or amplitude (tiny only keeps
+    //                 uniform data, q0 = q1 = 0, at the ideal weights).
+    // In monotone smooth data (q0 q1 > 0, 1/3 < q1/q0 < 3) t0 = 2 (q1 - q0) = -t1 exactly, so both
+    // give the ideal weights there; they differ near extrema and at jumps.
     constexpr double eps = 1e-6;
     const double sum = std::abs(q0 + q1);
     const double t0 = sum - std::abs(3.0 * q0 - q1);
     const double t1 = sum - std::abs(3.0 * q1 - q0);
-    a0 = d0 / (t0 * t0 + eps);
-    a1 = d1 / (t1 * t1 + eps);
+    const double floor = W == WenoWeights::liu_relative ? eps * (q0 * q0 + q1 * q1) + 1e-200 : eps;
+    a0 = d0 / (t0 * t0 + floor);
+    a1 = d1 / (t1 * t1 + floor);
   }
   return (a0 * p0 + a1 * p1) / (a0 + a1);
 }
