@@ -18,9 +18,11 @@ function(ep1d_accuracy_ladder name reference_cells labels timeout)
     LABELS ${labels} TIMEOUT ${timeout})
   set_tests_properties(convergence.accuracy.${name} PROPERTIES FIXTURES_SETUP accuracy_${name})
 endfunction()
-ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive)
-ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300)
-ep1d_accuracy_ladder(primitive-8000 8000 "convergence;slow" 900 --set scheme.variables=primitive)
+ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
+ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
+ep1d_accuracy_ladder(primitive-8000 8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
+# The scale-invariant weights (issue 4's candidate for the shock scenes), recorded against the table.
+ep1d_accuracy_ladder(characteristic-liu-relative-2000 2000 "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
 
 ep1d_add_gtest(ep1d_table51_tests
   SOURCES table51_test.cpp
@@ -34,6 +36,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
   "  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000\")\n"
   "  set_tests_properties(Table51.ThirdOrderAgainstAFinerReference PROPERTIES\n"
   "    FIXTURES_REQUIRED \"accuracy_primitive-8000\" LABELS \"convergence;slow\")\n"
+  "  set_tests_properties(Table51.CharacteristicLiuRelativeKeepsItsMeasuredOrders PROPERTIES\n"
+  "    FIXTURES_REQUIRED \"accuracy_characteristic-liu-relative-2000\" LABELS \"convergence;slow\")\n"
   "endif()\n")
 
 # ---- Goldens of every scene (golden/README.md) ----------------------------------------------------

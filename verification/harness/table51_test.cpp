@@ -104,6 +104,18 @@ TEST(Table51, CharacteristicVariablesKeepTheirMeasuredOrders) {
   check_orders(study, 400, 2.3, 2.0);
 }
 
+TEST(Table51, CharacteristicLiuRelativeKeepsItsMeasuredOrders) {
+  // scheme.weights=liu-relative (eps relative to the stencil; verification/scheme/convergence_test.cpp
+  // for why it was tried): it FAILS the bounds here and is recorded, not proposed. Measured
+  // L1 orders rho 2.50, 2.56, 1.83 and s_xx 2.50, 2.56, 1.81 for N = 50 -> 400, Linf 2.07, 2.80, 0.62
+  // (rho and s_xx alike); N = 400 errors rho 2.87e-6, s_xx 3.09e-5 (the paper: 2.25e-7, 2.39e-6).
+  // With the eps relative to the stencil the weights are fully nonlinear near the extrema of
+  // every characteristic field. Bounds: measured minus ~0.1 (L1 1.7, Linf 0.5).
+  const json study = load("accuracy-characteristic-liu-relative-2000.json");
+  if (study.is_null()) GTEST_SKIP() << "the liu-relative ladder runs in the slow tier (ctest -L slow)";
+  check_orders(study, 400, 1.7, 0.5);
+}
+
 TEST(Table51, ThirdOrderAgainstAFinerReference) {
   const json study = load("accuracy-primitive-8000.json");
   if (study.is_null()) GTEST_SKIP() << "the N = 8000 ladder runs in the slow tier (ctest -L slow)";
