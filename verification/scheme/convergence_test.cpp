@@ -105,11 +105,14 @@ INSTANTIATE_TEST_SUITE_P(
 // The candidates for the 0.8 (run with the choice set explicitly; the default is the lead's
 // to change). Fitted L1 orders (rho, u, p, s_xx), N = 100 ... 800; MHLLCEP and HLLCE agree to the
 // printed digits on every scene but impact-plastic (HLLCE excluded there, as above):
-//                    primitive/liu            characteristic/liu-relative
-//   piston           0.89 0.88 0.89 0.87      0.85 0.84 0.85 0.74
-//   impact-elastic   0.85 0.86 0.85 0.85      0.85 0.87 0.85 0.86
-//   impact-plastic   0.78 0.79 0.78 0.81      0.74 0.74 0.74 0.77
-//   wilkins-early    0.89 0.91 0.88 0.93      0.89 0.90 0.89 1.16
+//                    primitive/liu          characteristic/liu-relative   characteristic-s/liu-relative
+//   piston           0.89 0.88 0.89 0.87    0.85 0.84 0.85 0.74           0.89 0.88 0.89 0.84
+//   impact-elastic   0.85 0.86 0.85 0.85    0.85 0.87 0.85 0.86           0.84 0.86 0.85 0.85
+//   impact-plastic   0.78 0.79 0.78 0.81    0.74 0.74 0.74 0.77           0.78 0.79 0.78 0.80
+//   wilkins-early    0.89 0.91 0.88 0.93    0.89 0.90 0.89 1.16           0.92 0.93 0.92 1.25
+// (characteristic-s: s_xx reconstructed component-wise, the rest as characteristic; it removes the
+// precursor plateau deficit below. With the default liu weights it changes nothing measurable:
+// piston 0.75 0.78 0.76 0.56, Table 5.1 as characteristic/liu.)
 // Pairwise orders up to N = 1600 (ep1d converge ... --cells 100,200,400,800,1600):
 //   impact-plastic primitive/liu rho 0.70 0.77 0.88 0.87, s_xx 0.76 0.81 0.86 0.87: rising, i.e.
 //     pre-asymptotic at N = 100 (the precursor and the plastic shock are 1.5 mm apart in copper,
@@ -120,12 +123,13 @@ INSTANTIATE_TEST_SUITE_P(
 //     the plastic shock are 0.2 mm apart, and once the smeared precursor is resolved (N >= 800)
 //     the error between them stops shrinking until it separates; the range 100 ... 800 is
 //     not affected.
+//   impact-plastic characteristic-s/liu-relative rho 0.68 0.76 0.89 0.88: rising likewise.
 // Table 5.1 (accuracy.json against N = 2000, paper normalisation): primitive/liu is the table's
 // configuration (table51_test.cpp: L1 orders rho 2.91 3.08 2.96, s_xx 2.94 3.15 2.98, Linf >= 2.18,
 // N = 400 errors 1.57e-7 / 1.47e-6 below the paper's 2.25e-7 / 2.39e-6); characteristic/liu-relative
 // fails it (L1 orders rho 2.50 2.56 1.83, s_xx 2.50 2.56 1.81, Linf down to 0.62: with an eps
 // relative to the stencil the weights are fully nonlinear near the extrema of every characteristic
-// field). Bounds: measured minimum over the fields minus 0.05, and the 0.8 where that is
+// field), and so does characteristic-s/liu-relative (rho 2.50 2.55 1.82, Linf down to 0.65). Bounds: measured minimum over the fields minus 0.05, and the 0.8 where that is
 // higher than 0.8.
 INSTANTIATE_TEST_SUITE_P(
     Candidates, Convergence,
@@ -142,7 +146,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Study{"impact-elastic", "hllce", "weno3", 0.8, "characteristic", "liu-relative"},
                       Study{"impact-plastic", "mhllcep", "weno3", 0.69, "characteristic", "liu-relative"},
                       Study{"wilkins-early", "mhllcep", "weno3", 0.8, "characteristic", "liu-relative"},
-                      Study{"wilkins-early", "hllce", "weno3", 0.8, "characteristic", "liu-relative"}),
+                      Study{"wilkins-early", "hllce", "weno3", 0.8, "characteristic", "liu-relative"},
+                      Study{"piston", "mhllcep", "weno3", 0.79, "characteristic-s", "liu-relative"},
+                      Study{"piston", "hllce", "weno3", 0.79, "characteristic-s", "liu-relative"},
+                      Study{"impact-elastic", "mhllcep", "weno3", 0.79, "characteristic-s", "liu-relative"},
+                      Study{"impact-elastic", "hllce", "weno3", 0.79, "characteristic-s", "liu-relative"},
+                      Study{"impact-plastic", "mhllcep", "weno3", 0.73, "characteristic-s", "liu-relative"},
+                      Study{"wilkins-early", "mhllcep", "weno3", 0.8, "characteristic-s", "liu-relative"},
+                      Study{"wilkins-early", "hllce", "weno3", 0.8, "characteristic-s", "liu-relative"}),
     study_name);
 
 // ---- The piston's precursor plateau (the diagnosis of the piston's s_xx order) -------------------
@@ -156,9 +167,14 @@ INSTANTIATE_TEST_SUITE_P(
 // the exact plateau: max |s - s_exact| over the middle half of the plateau, N = 400, 800, 1600, 3200:
 //   primitive/liu                 1.3e5  2.0e4  1.0e3  9.7e2 Pa   (u: 1.4e-2 1.3e-3 7.8e-5 7.6e-5 m/s)
 //   characteristic/liu-relative   4.76e5 at every N               (u: 3.74e-2 at every N)
-// Neither the plastic-system eigenvectors for yielded cells (tried: mu -> 0 in the projection of a
-// cell at the yield surface; deficit 5.1e5 Pa) nor the exact-log stress update (4.77e5 Pa) removes
-// the deficit; WENO-Z weights in characteristic variables do (but fail Table 5.1, L1 order 2.26).
+//   characteristic-s/liu-relative 1.9e1  2.3    0      0   Pa
+// The mechanism: recombined from the characteristic fields, the faces of a stencil that is uniform
+// at the yield surface (but not in p, u) land on both sides of it; the radial return of the faces
+// clips only those beyond, so the Riemann problems see faces biased towards elastic states, and the
+// plastic shock emits a weaker precursor. Reconstructing s_xx component-wise (characteristic-s)
+// removes it; so do WENO-Z weights (which fail Table 5.1 in characteristic variables, L1 order
+// 2.26). Neither the plastic-system eigenvectors for yielded cells (tried: mu -> 0 in the projection
+// of a cell at the yield surface; deficit 5.1e5 Pa) nor the exact-log stress update (4.77e5 Pa) do.
 struct PlateauError {
   double s = 0.0, u = 0.0;  ///< max |q - q_exact| over the middle half of the plateau
 };
@@ -184,7 +200,7 @@ PlateauError piston_plateau_error(std::size_t n, const std::vector<std::string>&
   return e;
 }
 
-TEST(PistonPlateau, PrimitiveWeno3ConvergesToTheExactPrecursorState) {
+TEST(PistonPlateau, PrimitiveAndCharacteristicSConvergeToTheExactPrecursorState) {
   // N = 1600. Measured (max over the middle half of the plateau), primitive/liu: s 1.0e3 Pa, u 7.8e-5
   // m/s; bound 1e4 Pa (1.7e-4 of the yield stress 6e7 Pa; the characteristic schemes sit at
   // 4.8e5 (liu-relative) to 8.0e5 (liu) Pa here) and 1e-3 m/s (the plateau's u is 4.72 m/s).
@@ -196,6 +212,11 @@ TEST(PistonPlateau, PrimitiveWeno3ConvergesToTheExactPrecursorState) {
   };
   const PlateauError prim = piston_plateau_error(1600, with("primitive"));
   const PlateauError chr = piston_plateau_error(1600, with("characteristic"));
+  const PlateauError chs = piston_plateau_error(
+      1600, {"scheme.riemann=mhllcep", "scheme.variables=characteristic-s", "scheme.weights=liu-relative"});
+  std::printf("piston plateau N = 1600: characteristic-s/liu-relative s %.3e u %.3e\n", chs.s, chs.u);
+  EXPECT_LE(chs.s, 1e4);  // measured 0 (every cell of the middle half exactly on the yield surface)
+  EXPECT_LE(chs.u, 1e-3);  // measured 6.8e-6
   std::printf("piston plateau N = 1600: primitive s %.3e u %.3e, characteristic s %.3e u %.3e\n", prim.s, prim.u,
               chr.s, chr.u);
   RecordProperty("characteristic_plateau_s_error", std::to_string(chr.s));

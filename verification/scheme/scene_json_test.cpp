@@ -89,13 +89,19 @@ TEST(SceneJson, CellsScaleWithLayerLength) {
   EXPECT_THROW(scheme::scale_cells(sc, 1), InputError);
 }
 
-TEST(SceneJson, WeightsAreSelectedByNameAndEchoed) {
+TEST(SceneJson, WeightsAndVariablesAreSelectedByNameAndEchoed) {
   // Every WENO weights variant (the registry table) parses from --set and is echoed by name.
   for (const auto& c : choices(WenoWeights{})) {
     scheme::Scene sc = parse_scene(with(with(with(piston(), "layers[0].cells=8"), "t_end=1e-7"),
                                         "scheme.weights=" + std::string(c.name)));
     EXPECT_EQ(sc.options.weights, c.value) << c.name;
     EXPECT_EQ(run_to_json(scheme::run(sc))["options"]["weights"], c.name);
+  }
+  for (const auto& c : choices(ReconVariables{})) {  // likewise every reconstruction-variables choice
+    scheme::Scene sc = parse_scene(with(with(with(piston(), "layers[0].cells=8"), "t_end=1e-7"),
+                                        "scheme.variables=" + std::string(c.name)));
+    EXPECT_EQ(sc.options.variables, c.value) << c.name;
+    EXPECT_EQ(run_to_json(scheme::run(sc))["options"]["variables"], c.name);
   }
 }
 

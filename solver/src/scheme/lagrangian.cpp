@@ -41,6 +41,8 @@ void with_reconstruction(const Options& o, F&& f) {
     return f(WenoTag<WenoWeights::liu, V>{});
   };
   if (o.variables == ReconVariables::primitive) return by_weights.template operator()<ReconVariables::primitive>();
+  if (o.variables == ReconVariables::characteristic_s)
+    return by_weights.template operator()<ReconVariables::characteristic_s>();
   return by_weights.template operator()<ReconVariables::characteristic>();
 }
 
@@ -172,7 +174,16 @@ struct LagrangianScheme::Impl {
           c_plus[k] = weno3<W>(cm[k], 0.0, cp[k]);
         }
         // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
-        store_faces(S, m, i, primitive(m, Vec4(q0 + es.right * c_minus)), primitive(m, Vec4(q0 + es.right * c_plus)));
+        State minus = primitive(m, Vec4(q0 + es.right * c_minus)), plus = primitive(m, Vec4(q0 + es.right * c_plus));
+        if constexpr (V == ReconVariables::characteristic_s) {
+          // characteristic-s: s_xx component-wise. Recombined from the characteristic fields, a
+          // stencil uniform at the yield surface gets faces on both sides of it; the radial return
+          // clips only those beyond, biasing the faces towards elastic states (the piston's
+          // precursor plateau deficit, verification/scheme/convergence_test.cpp).
+          minus.s = weno3<W>(wp.s, w0.s, wm.s);
+          plus.s = weno3<W>(wm.s, w0.s, wp.s);
+        }
+        store_faces(S, m, i, minus, plus);
       }
     }
   }

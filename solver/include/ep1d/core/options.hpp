@@ -53,9 +53,10 @@ inline constexpr std::array<Choice<WenoWeights>, 4> kWenoWeights{{
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
 
-enum class ReconVariables { characteristic, primitive };
-inline constexpr std::array<Choice<ReconVariables>, 2> kReconVariables{{
+enum class ReconVariables { characteristic, characteristic_s, primitive };
+inline constexpr std::array<Choice<ReconVariables>, 3> kReconVariables{{
     {"characteristic", ReconVariables::characteristic, "paper 4.1.1: project onto the eigenvectors of J (3.3) of cell i"},
+    {"characteristic-s", ReconVariables::characteristic_s, "as characteristic for (rho, rho u, rho E); s_xx component-wise (a stencil at the yield surface keeps its faces there)"},
     {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx)"},
 }};
 constexpr std::span<const Choice<ReconVariables>> choices(ReconVariables) noexcept { return kReconVariables; }
