@@ -10,7 +10,8 @@
 // NOTES section 7 (time step from min_i dx_i / c_i; no allocation in the step loop).
 //
 // Named choices (core/options.hpp): Riemann solver and wave speeds; reconstruction first-order /
-// weno3 with weights js / z / liu in characteristic or primitive variables; time ssprk3 / euler;
+// weno3 with weights js / z / liu / liu-relative in characteristic, characteristic-s or primitive
+// variables; time ssprk3 / euler;
 // stress update rate (4.15) / exact-log (s <- s - (4/3) mu ln(rho_new / rho_old) per Euler
 // sub-step: the authors' code). Boundaries (scene.hpp): periodic, piston, wall, free, transmissive.
 //
