@@ -35,11 +35,16 @@ void with_reconstruction(const Options& o, F&& f) {
     switch (o.weights) {
       case WenoWeights::js: return f(WenoTag<WenoWeights::js, V>{});
       case WenoWeights::z: return f(WenoTag<WenoWeights::z, V>{});
+      case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V>{});
       case WenoWeights::liu: break;
     }
     return f(WenoTag<WenoWeights::liu, V>{});
   };
-  if (o.variables == ReconVariables::primitive) return by_weights.template operator()<ReconVariables::primitive>();
+  switch (o.variables) {
+    case ReconVariables::primitive: return by_weights.template operator()<ReconVariables::primitive>();
+    case ReconVariables::characteristic_s: return by_weights.template operator()<ReconVariables::characteristic_s>();
+    case ReconVariables::characteristic: break;
+  }
   return by_weights.template operator()<ReconVariables::characteristic>();
 }
 
@@ -180,8 +185,17 @@ struct LagrangianScheme::Impl {
         // cell i the centre value is 0, so the increments are the face values.
         const FacePair f = weno3_increments<W>(-cm, cp);
         // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
-        store_faces(S, m, i, primitive(m, Arr4(q0 + b.from_characteristic(f.minus))),
-                    primitive(m, Arr4(q0 + b.from_characteristic(f.plus))));
+        State minus = primitive(m, Arr4(q0 + b.from_characteristic(f.minus)));
+        State plus = primitive(m, Arr4(q0 + b.from_characteristic(f.plus)));
+        if constexpr (V == ReconVariables::characteristic_s) {
+          // characteristic-s: s_xx component-wise. Recombined from the characteristic fields, a
+          // stencil uniform at the yield surface gets faces on both sides of it; the radial return
+          // clips only those beyond, biasing the faces towards elastic states (the piston's
+          // precursor plateau deficit, verification/scheme/convergence_test.cpp).
+          minus.s = weno3<W>(qp[3], q0[3], qm[3]);
+          plus.s = weno3<W>(qm[3], q0[3], qp[3]);
+        }
+        store_faces(S, m, i, minus, plus);
         qm = q0;
         q0 = qp;
       }

@@ -43,18 +43,20 @@ inline constexpr std::array<Choice<Reconstruction>, 2> kReconstructions{{
 constexpr std::span<const Choice<Reconstruction>> choices(Reconstruction) noexcept { return kReconstructions; }
 constexpr std::string_view choice_kind(Reconstruction) noexcept { return "reconstruction"; }
 
-enum class WenoWeights { js, z, liu };
-inline constexpr std::array<Choice<WenoWeights>, 3> kWenoWeights{{
+enum class WenoWeights { js, z, liu, liu_relative };
+inline constexpr std::array<Choice<WenoWeights>, 4> kWenoWeights{{
     {"js", WenoWeights::js, "Jiang-Shu: alpha_k = d_k/(eps + beta_k)^2, eps = 1e-6"},
     {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40"},
     {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13])"},
+    {"liu-relative", WenoWeights::liu_relative, "liu indicators with eps = 1e-6 (q0^2 + q1^2): scale-invariant (weights from the data's shape only)"},
 }};
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
 
-enum class ReconVariables { characteristic, primitive };
-inline constexpr std::array<Choice<ReconVariables>, 2> kReconVariables{{
+enum class ReconVariables { characteristic, characteristic_s, primitive };
+inline constexpr std::array<Choice<ReconVariables>, 3> kReconVariables{{
     {"characteristic", ReconVariables::characteristic, "paper 4.1.1: project onto the eigenvectors of J (3.3) of cell i"},
+    {"characteristic-s", ReconVariables::characteristic_s, "as characteristic for (rho, rho u, rho E); s_xx component-wise (a stencil at the yield surface keeps its faces there)"},
     {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx)"},
 }};
 constexpr std::span<const Choice<ReconVariables>> choices(ReconVariables) noexcept { return kReconVariables; }

@@ -50,13 +50,21 @@ template <WenoWeights W>
     a0 = d0 * (1.0 + tau / (b0 + eps));
     a1 = d1 * (1.0 + tau / (b1 + eps));
   } else {
-    // Liu-Shen-Chen-Zeng 2018 indicators (the authors' group code): power 1, eps = 1e-6.
+    // Liu-Shen-Chen-Zeng 2018 indicators (the authors' group code): power 1.
+    //   liu:          beta_k = t_k^2 + eps, eps = 1e-6 absolute (in the units of u squared).
+    //   liu-relative: beta_k = t_k^2 + eps (q0^2 + q1^2) + tiny, eps = 1e-6, tiny = 1e-200: eps
+    //                 relative to the stencil's own differences, so the weights depend on the
+    //                 shape of the data only, not on its units or amplitude (tiny only keeps
+    //                 uniform data, q0 = q1 = 0, at the ideal weights).
+    // In monotone smooth data (q0 q1 > 0, 1/3 < q1/q0 < 3) t0 = 2 (q1 - q0) = -t1 exactly, so both
+    // give the ideal weights there; they differ near extrema and at jumps.
     constexpr double eps = 1e-6;
     const double sum = std::abs(q0 + q1);
     const double t0 = sum - std::abs(3.0 * q0 - q1);
     const double t1 = sum - std::abs(3.0 * q1 - q0);
-    a0 = d0 / (t0 * t0 + eps);
-    a1 = d1 / (t1 * t1 + eps);
+    const double floor = W == WenoWeights::liu_relative ? eps * (q0 * q0 + q1 * q1) + 1e-200 : eps;
+    a0 = d0 / (t0 * t0 + floor);
+    a1 = d1 / (t1 * t1 + floor);
   }
   return (a0 * p0 + a1 * p1) / (a0 + a1);
 }
@@ -92,13 +100,16 @@ template <WenoWeights W>
       B0 = (eps + q0 * q0).square();
       B1 = (eps + q1 * q1).square();
     } else {
-      // Liu-Shen-Chen-Zeng 2018, power 1, eps = 1e-6: B_k = t_k^2 + eps.
+      // Liu-Shen-Chen-Zeng 2018, power 1, eps = 1e-6: B_k = t_k^2 + eps (liu), or + eps (q0^2 + q1^2)
+      // + 1e-200 (liu-relative); both floors are symmetric in the mirror, so the faces share them.
       constexpr double eps = 1e-6;
       const Arr4 sum = (q0 + q1).abs();
       const Arr4 t0 = sum - (3.0 * q0 - q1).abs();
       const Arr4 t1 = sum - (3.0 * q1 - q0).abs();
-      B0 = t0 * t0 + eps;
-      B1 = t1 * t1 + eps;
+      Arr4 floor = Arr4::Constant(eps);
+      if constexpr (W == WenoWeights::liu_relative) floor = eps * (q0 * q0 + q1 * q1) + 1e-200;
+      B0 = t0 * t0 + floor;
+      B1 = t1 * t1 + floor;
     }
     return {-0.5 * (B0 * q1 + 2.0 * B1 * q0) / (B0 + 2.0 * B1), 0.5 * (B1 * q0 + 2.0 * B0 * q1) / (B1 + 2.0 * B0)};
   }
