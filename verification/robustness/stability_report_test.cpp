@@ -18,8 +18,10 @@ TEST(StabilityReport, OneRowPerHardSceneWithItsOutcome) {
     const auto row = md.find("| " + c.scene + " | ");
     ASSERT_NE(row, std::string::npos) << c.scene;
     const std::string line = md.substr(row, md.find('\n', row) - row);
-    const bool stops = c.scene == "tension-beyond-eos" || c.scene == "toro-2";
-    EXPECT_NE(line.find(stops ? "| stopped: `blow-up in cell " : "| stable |"), std::string::npos) << line;
+    // Only the tension case stops (at a node whose cell averages have c^2 < 0); toro-2 runs since
+    // nodes without a finite solution from the reconstructed faces fall back to the cell averages.
+    const bool stops = c.scene == "tension-beyond-eos";
+    EXPECT_NE(line.find(stops ? "| stopped: `blow-up " : "| stable |"), std::string::npos) << line;
   }
 }
 

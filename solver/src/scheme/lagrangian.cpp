@@ -48,12 +48,7 @@ void with_reconstruction(const Options& o, F&& f) {
   return by_weights.template operator()<ReconVariables::characteristic>();
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return format_number(v); }
 
 }  // namespace
 
@@ -208,9 +203,53 @@ struct LagrangianScheme::Impl {
                                      const Medium<ER>& mr, std::size_t f) {
     // Only u* and sigma* are read: the solver is inlined, so its diagnostic star states are not computed.
     const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, ws);
+    if (!finite_fluxes(r)) [[unlikely]]
+      return retry_node_first_order(S, solver, ws, ml, mr, f);
     S.u_star_[f] = r.u_star;
     S.sigma_left_[f] = r.sigma_star;
     S.sigma_right_[f] = r.sigma_star_right;
+  }
+
+  [[nodiscard]] static bool finite_fluxes(const RiemannResult& r) noexcept {
+    const double z = 0.0 * r.u_star + 0.0 * r.sigma_star + 0.0 * r.sigma_star_right;  // NaN iff one is not finite
+    return z == z;
+  }
+
+  /// A node whose reconstructed face states admit no finite Riemann solution (e.g. c^2 <= 0 at a
+  /// face of a near-vacuum gas: Toro's test 2 with characteristic WENO3) is solved again from the
+  /// two cell averages (first order at that node, this stage). When even those fail, the run stops
+  /// with the node and both states (PhysicsError; the run loop adds the step and time).
+  template <class Solver, class Speeds, LinearEos EL, LinearEos ER>
+  [[gnu::noinline, gnu::cold]] static void retry_node_first_order(LagrangianScheme& S, const Solver& solver, Speeds ws,
+                                                                  const Medium<EL>& ml, const Medium<ER>& mr,
+                                                                  std::size_t f) {
+    const std::size_t n = S.mesh_.cells();
+    const std::size_t il = f == 0 ? n - 1 : f - 1, ir = f == n ? 0 : f;  // f = 0 or n only when periodic
+    S.face_left_[f] = cell(S, il);
+    S.face_right_[f] = cell(S, ir);
+    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, ws);
+    if (!finite_fluxes(r)) throw_node_failure(S, f, S.face_left_[f], S.face_right_[f], ml, mr);
+    S.u_star_[f] = r.u_star;
+    S.sigma_left_[f] = r.sigma_star;
+    S.sigma_right_[f] = r.sigma_star_right;
+  }
+
+  template <LinearEos EL, LinearEos ER>
+  [[noreturn, gnu::noinline, gnu::cold]] static void throw_node_failure(const LagrangianScheme& S, std::size_t f,
+                                                                          const State& l, const State& r,
+                                                                          const Medium<EL>& ml, const Medium<ER>& mr) {
+    const auto describe = [](const State& w, double c2) {
+      return "rho = " + fmt(w.rho) + ", u = " + fmt(w.u) + ", p = " + fmt(w.p) + ", s_xx = " + fmt(w.s) +
+             ", c^2 = " + fmt(c2);
+    };
+    const std::size_t n = S.mesh_.cells();
+    const std::size_t il = f == 0 ? n - 1 : f - 1, ir = f == n ? 0 : f;
+    const std::size_t cl = f == 0 && !S.periodic_ ? ir : il, cr = f == n && !S.periodic_ ? il : ir;
+    throw PhysicsError("blow-up at node " + std::to_string(f) + " between cells " + std::to_string(cl) + " and " +
+                       std::to_string(cr) + " (" + S.materials_[S.mesh_.material[cl]].name + " | " +
+                       S.materials_[S.mesh_.material[cr]].name + ", x = " + fmt(S.mesh_.x[f]) +
+                       "): no finite Riemann solution, even from the cell averages: left " +
+                       describe(l, elastic_sound_speed2(ml, l)) + "; right " + describe(r, elastic_sound_speed2(mr, r)));
   }
 
   /// The faces inside one segment (one material): the hot loop, statically typed end to end.
@@ -261,6 +300,14 @@ struct LagrangianScheme::Impl {
       }
       case BoundaryKind::periodic: break;  // handled by periodic_node
     }
+    if (!std::isfinite(u_star) || !std::isfinite(sigma)) [[unlikely]] {
+      // As retry_node_first_order: once more from the cell average, then stop with the diagnostic.
+      State& face = left ? S.face_right_[0] : S.face_left_[n];
+      const State c = cell(S, left ? 0 : n - 1);
+      if (face == c) throw_node_failure(S, f, c, c, m, m);
+      face = c;
+      return boundary_node(S, solver, speeds, m, left);
+    }
     S.u_star_[f] = u_star;
     S.sigma_left_[f] = sigma;
     S.sigma_right_[f] = sigma;
@@ -287,7 +334,13 @@ struct LagrangianScheme::Impl {
     if (S.periodic_) {
       with_media(S.materials_[mesh.material[n - 1]], S.materials_[mesh.material[0]],
                  [&](const auto& ml, const auto& mr) {
-                   const RiemannResult r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
+                   RiemannResult r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
+                   if (!finite_fluxes(r)) [[unlikely]] {
+                     S.face_left_[n] = cell(S, n - 1);
+                     S.face_right_[0] = cell(S, 0);
+                     r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
+                     if (!finite_fluxes(r)) throw_node_failure(S, 0, S.face_left_[n], S.face_right_[0], ml, mr);
+                   }
                    S.u_star_[0] = S.u_star_[n] = r.u_star;
                    S.sigma_left_[0] = S.sigma_left_[n] = r.sigma_star;
                    S.sigma_right_[0] = S.sigma_right_[n] = r.sigma_star_right;

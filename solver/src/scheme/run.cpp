@@ -53,7 +53,15 @@ RunResult run(const Scene& scene, const Options& options, const RunControl& cont
       os << "the time step collapsed at step " << steps << ", t = " << t << " (dt = " << dt << ")";
       throw PhysicsError(os.str());
     }
-    scheme.step(dt);
+    try {
+      scheme.step(dt);
+    } catch (const PhysicsError& e) {
+      // The scheme names the node or cell; the step and time are known here.
+      std::ostringstream os;
+      os.precision(10);
+      os << e.what() << "; at step " << steps << ", t = " << t << " (dt = " << dt << ")";
+      throw PhysicsError(os.str());
+    }
     t = last ? scene.t_end : t + dt;
     ++steps;
     if (control.on_step) control.on_step(steps, t);
