@@ -6,7 +6,7 @@
 namespace ep1d::cli {
 
 std::span<const Command> commands() {
-  static constexpr std::array<Command, 8> kCommands{{
+  static constexpr std::array<Command, 9> kCommands{{
       {"riemann", "solve Riemann problems (one, or a batch file of JSON lines)",
        "ep1d riemann --solver NAME [--wave-speeds NAME] --left STATE --right STATE\n"
        "ep1d riemann --solver NAME [--wave-speeds NAME] --batch FILE\n"
@@ -29,6 +29,8 @@ std::span<const Command> commands() {
        cmd_golden},
       {"report", "the main job: run the verification campaign and write reports/ (Markdown)",
        "ep1d report [--out-dir DIR] [--scenes-dir DIR] [--golden-dir DIR] [--cases FILE] [--threads N]", cmd_report},
+      {"bench", "performance figures: ns per Riemann call, per cell-step (Markdown; JSON with --out)",
+       "ep1d bench [--quick] [--out FILE] [--scenes-dir DIR]", cmd_bench},
       {"list", "list the named choices: solvers, wave speeds, schemes, materials, EOS types", "ep1d list [--json]",
        cmd_list},
   }};

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/harness/bench.hpp"
 #include "ep1d/harness/compare.hpp"
 #include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
@@ -476,6 +477,12 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     write(data / "work-precision.json", wpd.dump(1));
   }
 
+  // ---- performance.md (issue 8): ep1d bench --quick, plus data/callgrind.json when present ----
+  progress("performance figures (ep1d bench --quick, one thread)");
+  const BenchResult bench = run_bench(BenchSpec{true, spec.scenes_dir});
+  write(data / "performance.json", to_json(bench).dump(1));
+  write(out / "performance.md", performance_report(bench, (data / "callgrind.json").string()));
+
   // ---- index.md ----
   std::ostringstream index;
   index << "# ep1d verification report\n\n" << stamp
@@ -483,7 +490,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         << "| [accuracy.md](accuracy.md) | Table 5.1 side by side, against N = 2000 and N = 8000; convergence plot |\n"
         << "| [mhllcep-vs-hllce.md](mhllcep-vs-hllce.md) | Riemann level (paper cases, error maps, invariants) and scheme"
            " level (every scene: L1 against N, profiles, the interface σ jump) |\n"
-        << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n\n"
+        << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n"
+        << "| [performance.md](performance.md) | ns per call and per cell-step, callgrind instructions, the authors' anchor |\n\n"
         << "## Headline figures\n\n";
   for (const auto& h : headline) index << "- " << h << "\n";
   index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";
