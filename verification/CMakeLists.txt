@@ -3,7 +3,7 @@
 add_library(ep1d_test_support INTERFACE)
 target_include_directories(ep1d_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-foreach(component core io riemann exact scheme harness app bench)
+foreach(component core io riemann exact scheme harness app bench perf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
