@@ -30,7 +30,7 @@ std::span<const Command> commands() {
       {"report", "the main job: run the verification campaign and write reports/ (Markdown)",
        "ep1d report [--out-dir DIR] [--scenes-dir DIR] [--golden-dir DIR] [--cases FILE] [--threads N]", cmd_report},
       {"bench", "performance figures: ns per Riemann call, per cell-step (Markdown; JSON with --out)",
-       "ep1d bench [--quick] [--out FILE] [--scenes-dir DIR]", cmd_bench},
+       "ep1d bench [--quick] [--out FILE] [--report FILE [--callgrind FILE]] [--scenes-dir DIR]", cmd_bench},
       {"list", "list the named choices: solvers, wave speeds, schemes, materials, EOS types", "ep1d list [--json]",
        cmd_list},
   }};

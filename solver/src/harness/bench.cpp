@@ -35,10 +35,13 @@ template <class T>
 inline void clobber(T& v) noexcept {
   asm volatile("" : "+m"(v) : : "memory");
 }
-/// The compiler must assume v is used: its computation is not removed.
+/// The compiler must assume v is used: its computation is not removed. "r,m" lets a double stay in a
+/// register: with "m" alone, keep(res.u_star) would take the address of the whole RiemannResult and
+/// force every diagnostic field to be computed (measured: +20 to +30 ns per MHLLCEP call), which
+/// the scheme's face loop never does.
 template <class T>
 inline void keep(const T& v) noexcept {
-  asm volatile("" : : "m"(v) : "memory");
+  asm volatile("" : : "r,m"(v) : "memory");
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -180,11 +183,14 @@ Medium<E> medium_of(const Material& m) {
 template <class Solver, WaveSpeeds S, LinearEos E>
 Timing time_riemann(const RiemannBenchCase& c, double target_s, int reps) {
   // Fixed once, outside the loop, as the scheme's sweeps do: solver, strategy and EOS types are types.
-  const Medium<E> ml = medium_of<E>(c.left_material), mr = medium_of<E>(c.right_material);
-  const Solver solver{};
-  State l = c.left, r = c.right;
+  const Medium<E> ml0 = medium_of<E>(c.left_material), mr0 = medium_of<E>(c.right_material);
   return time_calls(
       [&](std::size_t n) {
+        // Locals whose address never escapes (only l and r are clobbered): the materials stay in
+        // registers across the barriers, as in the scheme's face loop.
+        const Medium<E> ml = ml0, mr = mr0;
+        const Solver solver{};
+        State l = c.left, r = c.right;
         for (std::size_t k = 0; k < n; ++k) {
           clobber(l);
           clobber(r);
