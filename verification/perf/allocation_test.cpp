@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <ostream>
 #include <string>
 
 #include "ep1d/harness/bench.hpp"
@@ -104,6 +105,11 @@ std::string combination_name(const testing::TestParamInfo<Combination>& info) {
   for (char& ch : s)
     if (ch == '-') ch = '_';
   return s;
+}
+
+void PrintTo(const Combination& c, std::ostream* os) {
+  *os << c.scene << " " << name_of(c.riemann) << " " << name_of(c.reconstruction) << " " << name_of(c.variables) << " "
+      << name_of(c.time);
 }
 
 class StepLoop : public testing::TestWithParam<Combination> {};
