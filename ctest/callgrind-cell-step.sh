@@ -53,7 +53,24 @@ for n in "${cells[@]}"; do
     exit 2
   fi
   per=$(awk -v ir="$ir" -v n="$n" -v s="$steps" 'BEGIN { printf "%.1f", ir / (n * s) }')
-  point="{\"cells\": $n, \"steps\": $steps, \"instructions\": $ir, \"instructions_per_cell_step\": $per}"
+  # Where they go: the top functions (self cost, callgrind_annotate), per cell-step; template
+  # arguments elided so the names stay readable.
+  top=$(callgrind_annotate "$tmp/callgrind.$n" 2>/dev/null |
+    awk -v cs="$((n * steps))" '
+      /^-+$/ { dash++; next }
+      dash >= 5 && /^ *[0-9,]+ \(/ && count < 8 {
+        ir = $1; gsub(",", "", ir)
+        name = $0; sub(/^ *[0-9,]+ \([ 0-9.]+%\) +/, "", name); sub(/^[^:]*\?\?\?:/, "", name)
+        sub(/ \[[^]]*\]$/, "", name)
+        while (gsub(/<[^<>]*>/, "", name)) {}
+        sub(/\(.*$/, "", name); sub(/^(void|auto|double) /, "", name)
+        if (name ~ /^\.\//) sub(/^.*:/, "", name)
+        gsub(/\\/, "\\\\", name); gsub(/"/, "\\\"", name)
+        if (length(name) > 110) name = substr(name, 1, 110) "..."
+        printf "%s{\"function\": \"%s\", \"instructions_per_cell_step\": %.1f}", (count ? ", " : ""), name, ir / cs
+        count++
+      }')
+  point="{\"cells\": $n, \"steps\": $steps, \"instructions\": $ir, \"instructions_per_cell_step\": $per, \"top\": [$top]}"
   echo "$point"
   points+=("$point")
   if [[ -n "$max" ]] && awk -v p="$per" -v m="$max" 'BEGIN { exit !(p > m) }'; then

@@ -593,7 +593,8 @@ BenchResult run_bench(const BenchSpec& spec) {
   progress("scheme: flatness sweep N = 64 ... 6400 (early window t_end/16)");
   for (std::size_t n : kSweepCells) {
     const scheme::Scene scene = bench_scene("piston", spec.scenes_dir, n);
-    out.scheme.push_back(time_scheme(scene, "piston", "paper", false, spec.quick ? 1 : 3, spec.quick ? 0.1 : 0.3));
+    // quick: still two repetitions at least (one alone made the spread noisy: 14 % once).
+    out.scheme.push_back(time_scheme(scene, "piston", "paper", false, spec.quick ? 2 : 3, spec.quick ? 0.2 : 0.3));
     if (n != 400)  // 400 is above
       if (n <= 1600) out.scheme.push_back(time_scheme(scene, "piston", "paper", true, spec.quick ? 1 : 2, spec.quick ? 0.1 : 0.3));
     if (!spec.quick)
@@ -759,10 +760,21 @@ std::string performance_report(const BenchResult& r, const std::string& callgrin
   if (cg.contains("points") && cg["points"].size() > 1) {
     md << "| N | steps | instructions (Ir) | per cell-step |\n|---:|---:|---:|---:|\n";
     for (const auto& p : cg["points"])
-      md << "| " << p.value("cells", 0) << " | " << p.value("steps", 0) << " | " << p.value("instructions", 0.0)
+      md << "| " << p.value("cells", 0) << " | " << p.value("steps", 0) << " | " << fmt(p.value("instructions", 0.0), 0)
          << " | " << fmt(p.value("instructions_per_cell_step", NAN), 0) << " |\n";
     md << "\n";
   }
+
+  if (cg.contains("points"))
+    for (const auto& p : cg["points"])
+      if (p.value("cells", 0) == 400 && p.contains("top")) {
+        md << "Where the instructions go at N = 400 (callgrind self cost, per cell-step; functions with their"
+              " inlined callees):\n\n| function | instructions per cell-step |\n|---|---:|\n";
+        for (const auto& t : p["top"])
+          md << "| `" << t.value("function", std::string("?")) << "` | " << fmt(t.value("instructions_per_cell_step", NAN), 0)
+             << " |\n";
+        md << "\n";
+      }
 
   // Model only what a scene needs.
   md << "## Model only what a scene needs (paper scheme, full runs, N = 400)\n\n"
