@@ -581,7 +581,11 @@ BenchResult run_bench(const BenchSpec& spec) {
   progress("scheme: full runs at N = 400");
   for (std::string_view name : kSceneNames) {
     const scheme::Scene scene = bench_scene(name, spec.scenes_dir, 400);
-    out.scheme.push_back(time_scheme(scene, name, "paper", true, full_reps, full_min_s));
+    // The headline (piston, paper) gets twice the repetitions: CPU time on this shared machine still
+    // varies by ~10 % between runs (caches shared with the other processes).
+    const bool headline = name == "piston";
+    out.scheme.push_back(time_scheme(scene, name, "paper", true, headline ? 2 * full_reps : full_reps,
+                                     headline ? 2 * full_min_s : full_min_s));
     if (name == "piston") {
       for (std::string_view v : kVariantNames)
         if (v != "paper") out.scheme.push_back(time_scheme(scene, name, v, true, full_reps, full_min_s));
