@@ -10,7 +10,7 @@ if(EP1D_FUZZ)
   return()
 endif()
 
-foreach(component core io riemann exact scheme harness app robustness bench)
+foreach(component core io riemann exact scheme harness app robustness bench perf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

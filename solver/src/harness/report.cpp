@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/harness/bench.hpp"
 #include "ep1d/harness/compare.hpp"
 #include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
@@ -481,6 +482,12 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   progress("hard scenes (stability.md)");
   write(out / "stability.md", "# Stability: the hard scenes\n\n" + stamp + stability_report(spec.scenes_dir, spec.threads));
 
+  // ---- performance.md (issue 8): ep1d bench --quick, plus data/callgrind.json when present ----
+  progress("performance figures (ep1d bench --quick, one thread)");
+  const BenchResult bench = run_bench(BenchSpec{true, spec.scenes_dir});
+  write(data / "performance.json", to_json(bench).dump(1));
+  write(out / "performance.md", performance_report(bench, (data / "callgrind.json").string()));
+
   // ---- index.md ----
   std::ostringstream index;
   index << "# ep1d verification report\n\n" << stamp
@@ -489,7 +496,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         << "| [mhllcep-vs-hllce.md](mhllcep-vs-hllce.md) | Riemann level (paper cases, error maps, invariants) and scheme"
            " level (every scene: L1 against N, profiles, the interface σ jump) |\n"
         << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n"
-        << "| [stability.md](stability.md) | the hard scenes: outcome, min ρ, overshoot, error vs exact, conservation |\n\n"
+        << "| [stability.md](stability.md) | the hard scenes: outcome, min ρ, overshoot, error vs exact, conservation |\n"
+        << "| [performance.md](performance.md) | ns per call and per cell-step, callgrind instructions, the authors' anchor |\n\n"
         << "## Headline figures\n\n";
   for (const auto& h : headline) index << "- " << h << "\n";
   index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";
