@@ -110,7 +110,8 @@ TEST(AtomicOutput, ABlowUpLeavesNoOutputAndNoTemporaryFile) {
   test::ScratchDir dir;
   const auto r = test::run_cli({"run", test::hard_scene_path("tension-beyond-eos"), "--out", dir.file("out.json")}, dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("ep1d run: blow-up: blow-up in cell "), std::string::npos) << r.err;
+  // The node form of the diagnostic (CONVENTIONS "Errors"): the first node with no finite solution.
+  EXPECT_NE(r.err.find("ep1d run: blow-up: blow-up at node "), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
   EXPECT_TRUE(dir.entries().empty()) << dir.entries().front();
 }

@@ -103,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
         // near-vacuum centre have c^2 <= 0; those nodes fall back to the cell averages
         // (retry_node_first_order in scheme/lagrangian.cpp). Before that fallback the default run
         // stopped at step 3; with primitive variables it always ran.
-        Case{"toro-2", {}, {1, 1, 1, kNA, 1}, {1, 1, 1, kNA, 1}},
+        Case{"toro-2", {}, {3.473e-3, 1.525e-2, 3.930e-3, kNA, 3.930e-3}, {0.0018, 0.0001, 0.0004, kNA, 0.0004}},
         Case{"toro-2", {"scheme.variables=primitive"}, {2.579e-3, 1.341e-2, 4.119e-3, kNA, 4.119e-3}, {0.0005, 0.0001, 0.0006, kNA, 0.0006}},
         Case{"toro-3", {}, {7.796e-4, 2.420e-3, 1.029e-3, kNA, 1.029e-3}, {0.0125, 0.0045, 0.0009, kNA, 0.0009}},
         Case{"toro-4", {}, {8.885e-4, 2.511e-3, 1.079e-3, kNA, 1.079e-3}, {0.0064, 0.0106, 0.0009, kNA, 0.0009}},

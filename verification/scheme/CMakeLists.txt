@@ -18,4 +18,4 @@ ep1d_add_cli_test(cli_run_bad_set COMMAND run verification/scenes/piston.json --
   LABELS scheme cli WILL_FAIL)
 # A piston at 10 km/s crushes copper past the EOS singularity: the run stops naming cell, step, t.
 ep1d_add_cli_test(cli_run_blow_up COMMAND run verification/scenes/piston.json --cells 40 --set boundaries.left.u=1e4
-  LABELS scheme cli PASS_REGEX "blow-up in cell [0-9]+ .* at step [0-9]+, t = ")
+  LABELS scheme cli PASS_REGEX "blow-up (in cell [0-9]+ .* at step [0-9]+, t = |at node [0-9]+ between cells [0-9]+ and [0-9]+ .* at step [0-9]+, t = )")
