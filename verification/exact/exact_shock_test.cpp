@@ -203,5 +203,24 @@ TEST(ExactShock, PaperSpeedsErrorTable) {
   }
 }
 
+TEST(ExactShock, AVanishingJumpMovesAtTheSoundSpeedAndStaysFinite) {
+  // The fuzzer's finding (verification/fuzz/findings): two gas states 4e-14 apart. The exact
+  // solver's vanishing shocks move with the material (its mass flux dsig/tau is round-off there), so
+  // MHLLCEP / HLLCE with exact-shock speeds had lambda_left = lambda_right = u and divided by
+  // m_l - m_r = 0 (NaN). A jump below 1e-8 relative now takes the characteristic speed
+  // (exact_shock.cpp): both solvers return the trivial star state, u* = u to round-off of u and
+  // sigma* = sigma to 1e-12 of p. (The exact solver's own speeds for such a wave stay as they are:
+  // a zero-strength wave; recorded in the findings.)
+  const Material gas{"gas", make_ideal_gas(1.4), Hydrodynamic{}};
+  const State l{999.99999999995907, 1999.9999999999995, 999999999.99999595, 0.0};
+  const State r{999.99999999999795, 1999.9999999999995, 999999999.99999595, 0.0};
+  for (const auto kind : {RiemannSolverKind::mhllcep, RiemannSolverKind::hllce}) {
+    const RiemannResult res = solve_riemann(kind, WaveSpeeds::exact_shock, l, r, gas, gas);
+    EXPECT_NEAR(res.u_star, l.u, 8 * test::kEps * l.u) << name_of(kind);
+    EXPECT_NEAR(res.sigma_star, l.sigma(), 1e-12 * l.p) << name_of(kind);
+    EXPECT_NEAR(res.sigma_star_right, l.sigma(), 1e-12 * l.p) << name_of(kind);
+  }
+}
+
 }  // namespace
 }  // namespace ep1d

@@ -50,6 +50,12 @@ double inner_speed(const Wave* waves, std::size_t n, const ThermoState& initial,
                    double c_initial, bool single) {
   if (n == 0) return initial.u + sign * c_initial;
   const Wave& inner = waves[n - 1];
+  // A vanishing jump (|rho* - rho| < 1e-8 rho): the exact solver's shock speed u + sign m / rho uses
+  // m^2 = dsig / tau, a quotient of round-off there (it returns the material speed u); its acoustic
+  // limit is the characteristic speed. Found by the fuzzer (two gas states 4e-14 apart gave
+  // lambda_left = lambda_right = u and a NaN contact speed).
+  if (std::abs(star.rho - inner.ahead.rho) < 1e-8 * inner.ahead.rho && std::abs(star.rho - initial.rho) < 1e-8 * initial.rho)
+    return initial.u + sign * c_initial;
   if (single) {
     if (n == 1 && is_shock(inner.kind)) return inner.head;
     return rh_speed(initial, star, sign, c_initial);
