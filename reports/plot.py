@@ -3,7 +3,8 @@
 
 Usage: /usr/bin/python3 reports/plot.py REPORTS_DIR
 
-Reads REPORTS_DIR/data/*.json, writes REPORTS_DIR/*.png. Each data file names its kind:
+Reads REPORTS_DIR/data/*.json, writes REPORTS_DIR/*.png. Each figure's data file names its kind (files
+without a "kind" hold tables' data and are skipped):
   {"kind": "convergence", "title", "studies": [STUDY...], "fields": [...], "guide_order": 3}
       STUDY is the JSON of `ep1d converge` (cells, h, fields.F.L1, ...) plus a "label".
   {"kind": "profiles", "title", "fields": [...], "reference": {"label", "x", F: [...]},
@@ -106,6 +107,8 @@ def main(argv):
     for f in files:
         data = json.loads(f.read_text())
         kind = data.get("kind")
+        if kind is None:
+            continue  # a table's data (performance.json, callgrind.json): no figure
         if kind not in KINDS:
             print(f"plot.py: {f}: unknown kind {kind!r}", file=sys.stderr)
             return 2
