@@ -8,7 +8,9 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <random>
+#include <string>
 
+#include "ep1d/core/error.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/exact/exact.hpp"
 #include "ep1d/riemann/riemann.hpp"
@@ -203,6 +205,54 @@ TEST(ExactConsistency, AdapterMatchesSolution) {
     EXPECT_EQ(r.u_star, x.u_star);
     EXPECT_EQ(r.sigma_star, x.sigma_star);
     EXPECT_EQ(r.sigma_star_right, x.sigma_star);
+  }
+}
+
+/// The outcome of one exact solve: the star (u*, sigma*), or the error message.
+struct Outcome {
+  bool solved = false;
+  double u_star = 0.0, sigma_star = 0.0;
+  std::string error;
+};
+Outcome outcome(const State& l, const State& r, const Material& ml, const Material& mr) {
+  try {
+    const auto x = exact::solve_exact(l, r, ml, mr);
+    return {true, x.u_star, x.sigma_star, ""};
+  } catch (const PhysicsError& e) {
+    return {false, 0.0, 0.0, e.what()};
+  }
+}
+
+TEST(ExactConsistency, MirrorImagesEndAlikeAtTheTensionEnd) {
+  // Two fuzzer findings (verification/fuzz/findings, item 5): separating states deep in tension,
+  // where the star stress lies at the tension end of a wave curve. A problem and its mirror image
+  // (sides swapped, velocities negated) must end the same way: the same (u*, sigma*) up to the sign
+  // of u* (to 1e-9 relative: the root's tolerance), or both a cavitation PhysicsError.
+  const Material& al = builtin_material("aluminium");
+  const Material& ta = builtin_material("tantalum");
+  const Material cu_fluid{"copper-eos", make_mie_gruneisen(8930, 3940, 2, 1.49), Hydrodynamic{}};
+  struct Case {
+    State l, r;
+    const Material *ml, *mr;
+  };
+  const Case cases[] = {
+      {{2696.4758038247974, -1990.4714246481565, 9398304933.3642883, -2e8},
+       {16196.736840759608, 865.41072590634303, 34893231749.534607, -513333333.33333331}, &al, &ta},
+      {{15877.032019845707, -1999.999999997824, -1428947571.7557056, -513333333.33333331},
+       {8680.9217080780763, -284.77085420336812, -2e9, 0.0}, &ta, &cu_fluid},
+  };
+  for (const Case& c : cases) {
+    const Outcome a = outcome(c.l, c.r, *c.ml, *c.mr);
+    const State lm{c.r.rho, -c.r.u, c.r.p, c.r.s}, rm{c.l.rho, -c.l.u, c.l.p, c.l.s};
+    const Outcome b = outcome(lm, rm, *c.mr, *c.ml);
+    ASSERT_EQ(a.solved, b.solved) << "one orientation: " << (a.solved ? b.error : a.error);
+    if (a.solved) {
+      EXPECT_NEAR(a.u_star, -b.u_star, 1e-9 * (std::abs(c.l.u) + std::abs(c.r.u)));
+      EXPECT_NEAR(a.sigma_star, b.sigma_star, 1e-9 * std::abs(a.sigma_star));
+    } else {
+      EXPECT_NE(a.error.find("cavitation"), std::string::npos) << a.error;
+      EXPECT_NE(b.error.find("cavitation"), std::string::npos) << b.error;
+    }
   }
 }
 

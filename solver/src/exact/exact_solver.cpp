@@ -142,14 +142,20 @@ ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, c
     if (!pr) return std::nullopt;
     return std::pair{pl->u - pr->u, pl->du_dsigma - pr->du_dsigma};
   };
-  const double sigma = root_in_sigma(g, std::fmin(kl.sigma(), kr.sigma()), sigma0, width, floor,
-                                     "exact solver: cavitation: the materials separate (no star state with "
-                                     "u_L* = u_R* before the tension end of the wave curves: c^2 -> 0 or vacuum)");
+  constexpr const char* kCavitation =
+      "exact solver: cavitation: the materials separate (no star state with u_L* = u_R* before the tension "
+      "end of the wave curves: c^2 -> 0 or vacuum)";
+  const double sigma = root_in_sigma(g, std::fmin(kl.sigma(), kr.sigma()), sigma0, width, floor, kCavitation);
 
-  // Step 3: the star states and the waves.
+  // Step 3: the star states and the waves. A root that a curve cannot reach lies within the root's
+  // tolerance of that curve's tension end (the last Newton step or the bracket's midpoint crossed
+  // it): the same separation as above, reported the same way, so that a problem and its mirror
+  // image end alike (the fuzzer found one orientation reporting cavitation and the other "sigma*
+  // left the reachable range").
   const auto sl = fl(sigma);
   const auto sr = fr(sigma);
-  if (!sl || !sr) throw PhysicsError("exact solver: sigma* left the reachable range of a wave curve");
+  if (!sl || !sr) throw PhysicsError(std::string(kCavitation) + " (sigma* at the tension end of the " +
+                                     (sl ? "right" : "left") + " curve)");
   const CurvePoint pl = cl.at(sl->rho);
   const CurvePoint pr = cr.at(sr->rho);
   ExactSolution out;
