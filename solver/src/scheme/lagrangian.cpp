@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/error.hpp"
 #include "ep1d/riemann/solvers.hpp"
 #include "ep1d/scheme/reconstruction.hpp"
@@ -136,7 +137,7 @@ struct LagrangianScheme::Impl {
   }
 
   template <LinearEos E, WenoWeights W, ReconVariables V>
-  [[gnu::flatten]] static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
+  EP1D_FLATTEN static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
                                            WenoTag<W, V>) {
     // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
     const State ghost_l = segment_ghost(S, m, seg, true);
@@ -254,7 +255,7 @@ struct LagrangianScheme::Impl {
 
   /// The faces inside one segment (one material): the hot loop, statically typed end to end.
   template <class Solver, class Speeds, LinearEos E>
-  [[gnu::flatten]] static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
+  EP1D_FLATTEN static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
                                                    const Medium<E>& m, const Segment& seg) {
     for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, ws, m, m, f);
   }

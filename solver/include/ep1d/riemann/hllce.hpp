@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/core/strength.hpp"
