@@ -137,7 +137,7 @@ struct LagrangianScheme::Impl {
   }
 
   template <LinearEos E, WenoWeights W, ReconVariables V>
-  EP1D_FLATTEN static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
+  [[gnu::noinline]] EP1D_FLATTEN static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
                                            WenoTag<W, V>) {
     // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
     const State ghost_l = segment_ghost(S, m, seg, true);
@@ -255,7 +255,7 @@ struct LagrangianScheme::Impl {
 
   /// The faces inside one segment (one material): the hot loop, statically typed end to end.
   template <class Solver, class Speeds, LinearEos E>
-  EP1D_FLATTEN static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
+  [[gnu::noinline]] EP1D_FLATTEN static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
                                                    const Medium<E>& m, const Segment& seg) {
     for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, ws, m, m, f);
   }
@@ -314,16 +314,27 @@ struct LagrangianScheme::Impl {
     S.sigma_right_[f] = sigma;
   }
 
+  /// The operator's sweeps. Each sweep is a template over only what it depends on (the primitives
+  /// over the EOS; the reconstruction over EOS and reconstruction; the nodes over solver and wave
+  /// speeds), so the solver x speeds x reconstruction product is instantiated only in this thin
+  /// driver, not in the kernels (it was ~117 copies of every node kernel: minutes of compile time).
   template <class Solver, class Speeds, class Recon>
   static void evaluate(LagrangianScheme& S, const Solver& solver, Speeds ws, Recon recon) {
-    Mesh& mesh = S.mesh_;
-    const std::size_t n = mesh.cells();
-    const auto& segs = mesh.segments;
+    const auto& segs = S.mesh_.segments;
     // Steps 1-2 per segment; one EOS dispatch per segment.
     for (const Segment& seg : segs)
       with_medium(S.materials_[seg.material], [&](const auto& m) { primitives(S, m, seg); });
     for (const Segment& seg : segs)
       with_medium(S.materials_[seg.material], [&](const auto& m) { reconstruct(S, m, seg, recon); });
+    solve_nodes(S, solver, ws);
+  }
+
+  /// Step 3: every node's Riemann problem.
+  template <class Solver, class Speeds>
+  [[gnu::noinline]] static void solve_nodes(LagrangianScheme& S, const Solver& solver, Speeds ws) {
+    Mesh& mesh = S.mesh_;
+    const std::size_t n = mesh.cells();
+    const auto& segs = mesh.segments;
     // Step 3a: faces inside a segment (one material).
     for (const Segment& seg : segs)
       with_medium(S.materials_[seg.material], [&](const auto& m) { solve_segment_faces(S, solver, ws, m, seg); });
