@@ -411,7 +411,7 @@ void reconstruction_figures(BenchResult& out, double target_s, int reps) {
     }
     {
       CallFigure fig{"reconstruction", "characteristic-weno3/analytic",
-                     "one cell: basis, project, weno3_faces<liu>, back (as the scheme's sweep)", {}};
+                     "one cell: basis, project, weno3_increments<liu>, back (as the scheme's sweep)", {}};
       fig.timing = time_calls(
           [&](std::size_t n) {
             for (std::size_t k = 0; k < n; ++k) {
@@ -420,7 +420,7 @@ void reconstruction_figures(BenchResult& out, double target_s, int reps) {
                 const scheme::CharacteristicBasis b = scheme::characteristic_basis(m, w[i]);
                 const Arr4 cm = b.to_characteristic(v4[i - 1] - v4[i]);
                 const Arr4 cp = b.to_characteristic(v4[i + 1] - v4[i]);
-                const scheme::FacePair f = scheme::weno3_faces<WenoWeights::liu>(cm, Arr4::Zero(), cp);
+                const scheme::FacePair f = scheme::weno3_increments<WenoWeights::liu>(-cm, cp);
                 acc += b.from_characteristic(f.minus) + b.from_characteristic(f.plus);
               }
               keep(acc);
@@ -431,7 +431,7 @@ void reconstruction_figures(BenchResult& out, double target_s, int reps) {
     }
     {
       CallFigure fig{"reconstruction", "characteristic-weno3/dense-eigen",
-                     "one cell: eigensystem, L x dq, weno3_faces<liu>, R x w", {}};
+                     "one cell: eigensystem, L x dq, weno3_increments<liu>, R x w", {}};
       fig.timing = time_calls(
           [&](std::size_t n) {
             for (std::size_t k = 0; k < n; ++k) {
@@ -440,7 +440,7 @@ void reconstruction_figures(BenchResult& out, double target_s, int reps) {
                 const scheme::EigenSystem es = scheme::eigensystem(m, w[i]);
                 const Arr4 cm = (es.left * (v4[i - 1] - v4[i]).matrix()).array();
                 const Arr4 cp = (es.left * (v4[i + 1] - v4[i]).matrix()).array();
-                const scheme::FacePair f = scheme::weno3_faces<WenoWeights::liu>(cm, Arr4::Zero(), cp);
+                const scheme::FacePair f = scheme::weno3_increments<WenoWeights::liu>(-cm, cp);
                 acc += es.right * f.minus.matrix() + es.right * f.plus.matrix();
               }
               keep(acc);

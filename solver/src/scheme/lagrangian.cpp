@@ -49,8 +49,6 @@ void with_reconstruction(const Options& o, F&& f) {
   return by_weights.template operator()<ReconVariables::characteristic>();
 }
 
-std::string fmt(double v) { return format_number(v); }
-
 }  // namespace
 
 struct LagrangianScheme::Impl {
@@ -240,15 +238,15 @@ struct LagrangianScheme::Impl {
                                                                           const State& l, const State& r,
                                                                           const Medium<EL>& ml, const Medium<ER>& mr) {
     const auto describe = [](const State& w, double c2) {
-      return "rho = " + fmt(w.rho) + ", u = " + fmt(w.u) + ", p = " + fmt(w.p) + ", s_xx = " + fmt(w.s) +
-             ", c^2 = " + fmt(c2);
+      return "rho = " + format_number(w.rho) + ", u = " + format_number(w.u) + ", p = " + format_number(w.p) + ", s_xx = " + format_number(w.s) +
+             ", c^2 = " + format_number(c2);
     };
     const std::size_t n = S.mesh_.cells();
     const std::size_t il = f == 0 ? n - 1 : f - 1, ir = f == n ? 0 : f;
     const std::size_t cl = f == 0 && !S.periodic_ ? ir : il, cr = f == n && !S.periodic_ ? il : ir;
     throw PhysicsError("blow-up at node " + std::to_string(f) + " between cells " + std::to_string(cl) + " and " +
                        std::to_string(cr) + " (" + S.materials_[S.mesh_.material[cl]].name + " | " +
-                       S.materials_[S.mesh_.material[cr]].name + ", x = " + fmt(S.mesh_.x[f]) +
+                       S.materials_[S.mesh_.material[cr]].name + ", x = " + format_number(S.mesh_.x[f]) +
                        "): no finite Riemann solution, even from the cell averages: left " +
                        describe(l, elastic_sound_speed2(ml, l)) + "; right " + describe(r, elastic_sound_speed2(mr, r)));
   }
@@ -475,9 +473,9 @@ double LagrangianScheme::stable_dt(std::size_t step_index, double t) const {
         if (!(dx > 0.0) || !(rho < rho_max) || !(c2 > 0.0) || !std::isfinite(c2) || !std::isfinite(w.p) ||
             !std::isfinite(u) || !std::isfinite(w.s)) {
           throw PhysicsError("blow-up in cell " + std::to_string(i) + " (" + mat.name + ", x = " +
-                             fmt(0.5 * (mesh_.x[i] + mesh_.x[i + 1])) + ") at step " + std::to_string(step_index) +
-                             ", t = " + fmt(t) + ": dx = " + fmt(dx) + ", rho = " + fmt(rho) + ", u = " + fmt(u) +
-                             ", p = " + fmt(w.p) + ", s_xx = " + fmt(w.s) + ", c^2 = " + fmt(c2));
+                             format_number(0.5 * (mesh_.x[i] + mesh_.x[i + 1])) + ") at step " + std::to_string(step_index) +
+                             ", t = " + format_number(t) + ": dx = " + format_number(dx) + ", rho = " + format_number(rho) + ", u = " + format_number(u) +
+                             ", p = " + format_number(w.p) + ", s_xx = " + format_number(w.s) + ", c^2 = " + format_number(c2));
         }
         dt = std::min(dt, dx / std::sqrt(c2));
       }

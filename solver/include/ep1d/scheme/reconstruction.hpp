@@ -202,29 +202,16 @@ struct CharacteristicBasis {
   }
 };
 
-/// Thermodynamics of a cell that the basis needs besides its state, as the primitive sweep computes
-/// them (so the basis costs no EOS call): e, dp/drho at constant e, and B = dp/de.
-struct CellThermo {
-  double e, dp_drho_e, B;
-};
-
+/// The basis at the state w of cell i (own EOS).
 template <LinearEos E>
-[[nodiscard]] EP1D_INLINE CellThermo cell_thermo(const Medium<E>& m, const State& w) noexcept {
+[[nodiscard]] EP1D_INLINE CharacteristicBasis characteristic_basis(const Medium<E>& m, const State& w) noexcept {
   const LinearInE l = m.eos.linear(w.rho);
-  const double e = (w.p - l.A) / l.B;
-  return {e, l.dA_drho + l.dB_drho * e, l.B};
-}
-
-/// The basis at the state w of cell i with its thermodynamics t.
-[[nodiscard]] EP1D_INLINE CharacteristicBasis characteristic_basis(double mu, const State& w,
-                                                                   const CellThermo& t) noexcept {
   const double rho = w.rho, u = w.u;
-  const double e = t.e;
-  const double dp_drho_e = t.dp_drho_e;
-  const LinearInE l{0.0, t.B, 0.0, 0.0};  // only B is read below
+  const double e = (w.p - l.A) / l.B;
+  const double dp_drho_e = l.dA_drho + l.dB_drho * e;
   const double gam = l.B / rho;
   const double S2 = dp_drho_e + (w.p - w.s) * l.B / (rho * rho);
-  const double shear = 4.0 * mu / 3.0;
+  const double shear = 4.0 * m.mu / 3.0;
   const double c2 = S2 + shear / rho;
   const double c = std::sqrt(c2);
   return {rho,
@@ -240,12 +227,6 @@ template <LinearEos E>
           1.0 / c2,
           0.5 / c,
           0.5 / (rho * c2)};
-}
-
-/// The basis at the state w of cell i (own EOS).
-template <LinearEos E>
-[[nodiscard]] EP1D_INLINE CharacteristicBasis characteristic_basis(const Medium<E>& m, const State& w) noexcept {
-  return characteristic_basis(m.mu, w, cell_thermo(m, w));
 }
 
 struct EigenSystem {
