@@ -77,6 +77,8 @@ RunResult run(const Scene& scene, const Options& options, const RunControl& cont
   out.cells = cell_data(scheme);
   out.node_x = scheme.mesh().x;
   out.node_u = scheme.node_velocity();
+  out.node_sigma_left = scheme.node_sigma_left();
+  out.node_sigma_right = scheme.node_sigma_right();
   out.mesh = scheme.mesh();
   return out;
 }

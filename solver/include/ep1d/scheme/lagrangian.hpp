@@ -108,6 +108,10 @@ class LagrangianScheme {
   [[nodiscard]] const BoundaryWork& boundary_work() const noexcept { return work_; }
   /// u* at every node from the last operator evaluation.
   [[nodiscard]] const std::vector<double>& node_velocity() const noexcept { return u_star_; }
+  /// sigma* at every node from the last operator evaluation, on the left / right side of the node
+  /// (the stress the cell on that side takes; equal for MHLLCEP, HLLCE's may differ at a contact).
+  [[nodiscard]] const std::vector<double>& node_sigma_left() const noexcept { return sigma_left_; }
+  [[nodiscard]] const std::vector<double>& node_sigma_right() const noexcept { return sigma_right_; }
 
   /// Primitive state of cell i (own EOS).
   [[nodiscard]] State cell_state(std::size_t i) const;

@@ -30,6 +30,7 @@ struct RunResult {
   Mesh mesh;                          ///< the final Lagrangian state
   CellData cells;
   std::vector<double> node_x, node_u;  ///< node positions and u* at t
+  std::vector<double> node_sigma_left, node_sigma_right;  ///< sigma* at t on each side of every node
   std::vector<std::string> material_names;
   Totals initial, final;
   BoundaryWork boundary_work;
