@@ -2,10 +2,11 @@
 ep1d_add_gtest(ep1d_scheme_tests
   SOURCES reconstruction_test.cpp conservation_test.cpp symmetry_test.cpp
   LABELS scheme)
-# Scene files, and the scheme against the exact solver: the N = 400 bounds and the free-surface
-# release (fast); the N = 100 ... 800 convergence studies (slow).
+# Scene files, and the scheme against the exact solver: the N = 400 bounds, the free-surface
+# release and the star states on both sides of every material interface (fast); the N = 100 ... 800
+# convergence studies (slow).
 ep1d_add_gtest(ep1d_scenes_tests
-  SOURCES scene_json_test.cpp exact_comparison_test.cpp
+  SOURCES scene_json_test.cpp exact_comparison_test.cpp interface_test.cpp
   LABELS scheme scenes)
 ep1d_add_gtest(ep1d_scenes_convergence_tests
   SOURCES convergence_test.cpp
