@@ -1,7 +1,7 @@
 # The verification harness (solver/src/harness): the order engine, the golden differ, and the
 # campaign-level checks built on them — Table 5.1 and the goldens of every scene.
 ep1d_add_gtest(ep1d_harness_tests
-  SOURCES convergence_test.cpp golden_diff_test.cpp reference_test.cpp
+  SOURCES convergence_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
   LABELS unit convergence)
 
 # ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------

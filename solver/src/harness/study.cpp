@@ -58,7 +58,14 @@ StudyResult run_study(const StudySpec& spec) {
   if (!std::is_sorted(spec.cells.begin(), spec.cells.end()) ||
       std::adjacent_find(spec.cells.begin(), spec.cells.end()) != spec.cells.end())
     throw InputError("--cells", "resolutions must increase strictly (coarse to fine)");
-  const scheme::Scene base = io::load_scene(spec.scene_file, spec.sets);
+  scheme::Scene base;
+  if (spec.scene_json) {
+    io::Json doc = *spec.scene_json;
+    for (const std::string& set : spec.sets) io::apply_set(doc, set);
+    base = io::parse_scene(doc);
+  } else {
+    base = io::load_scene(spec.scene_file, spec.sets);
+  }
   StudyResult out;
   out.scene = base.name;
   out.cells = spec.cells;
@@ -103,6 +110,13 @@ StudyResult run_study(const StudySpec& spec) {
       out.reference_detail = spec.reference_file;
       break;
   }
+  std::vector<PlateauRegion> regions;
+  PlateauScales scales;
+  if (exact) {
+    regions = plateau_regions(*exact);
+    scales = plateau_scales(regions);
+    for (const auto& r : regions) out.plateaus.push_back({r, {}});
+  }
   const double rho0 = rho0_of(base);
   for (std::size_t k = 0; k < spec.cells.size(); ++k) {
     const Profile prof = profile_of(runs[k]);
@@ -125,6 +139,7 @@ StudyResult run_study(const StudySpec& spec) {
         fe.relative.push_back(relative(e, reference_norms(r, prof.dx)));
       }
     }
+    for (auto& p : out.plateaus) p.levels.push_back(measure_plateau(p.region, scales, *exact, prof, runs[k].t));
     out.wall_s.push_back(runs[k].wall_s);
     out.ns_per_cell_step.push_back(runs[k].ns_per_cell_step());
   }
@@ -180,6 +195,11 @@ io::OrderedJson to_json(const StudyResult& r) {
     fields[std::string(f.name)] = o;
   }
   j["fields"] = fields;
+  if (!r.plateaus.empty()) {
+    io::OrderedJson plateaus = io::OrderedJson::array();
+    for (const auto& p : r.plateaus) plateaus.push_back(to_json(p));
+    j["plateaus"] = plateaus;
+  }
   j["timing"] = {{"wall_s", r.wall_s}, {"ns_per_cell_step", r.ns_per_cell_step}};
   // JSON has no NaN: replace non-finite orders by null.
   std::function<void(io::OrderedJson&)> clean = [&](io::OrderedJson& x) {
@@ -210,6 +230,10 @@ std::string to_markdown(const StudyResult& r) {
          << sci(linf[k]) << " | " << (k ? fixed(oi[k - 1]) : "—") << " |\n";
     }
   }
+  if (!r.plateaus.empty())
+    md << "\nPlateaus (every constant state of the exact solution; worst relative error of u, sigma, rho, s_xx "
+          "over the region's interior, harness/plateau.hpp):\n\n"
+       << plateau_markdown(r.plateaus, r.cells);
   return md.str();
 }
 

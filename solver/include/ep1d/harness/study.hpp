@@ -17,6 +17,7 @@
 
 #include "ep1d/core/registry.hpp"
 #include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/plateau.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/io/json_reader.hpp"
 
@@ -48,6 +49,7 @@ struct StudySpec {
   std::string reference_file;         ///< file
   std::optional<Normalisation> normalisation;  ///< empty: the scene's default (see above)
   unsigned threads = 2;               ///< independent runs in parallel
+  std::optional<io::Json> scene_json;  ///< an in-memory scene document (a family member) instead of scene_file
 };
 
 struct FieldErrors {
@@ -64,13 +66,14 @@ struct StudyResult {
   std::string reference_detail; ///< what the reference was (event, N, file)
   Normalisation normalisation;
   std::array<FieldErrors, kFields.size()> fields;
+  std::vector<PlateauStudy> plateaus;  ///< exact reference only: every constant state (harness/plateau.hpp)
   std::vector<double> wall_s;   ///< per level
   std::vector<double> ns_per_cell_step;
 };
 
 [[nodiscard]] StudyResult run_study(const StudySpec& spec);
 [[nodiscard]] io::OrderedJson to_json(const StudyResult& r);
-/// The study as a Markdown table (fields x levels: L1, order, Linf, order).
+/// The study as Markdown: fields x levels (L1, order, Linf, order), then the plateaus.
 [[nodiscard]] std::string to_markdown(const StudyResult& r);
 
 }  // namespace ep1d::harness
