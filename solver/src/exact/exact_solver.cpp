@@ -68,11 +68,25 @@ double impedance(const Medium<E>& m, const ThermoState& k) {
   return k.rho * std::sqrt(sound_speed2(m, k.rho, k.e, k.s, false));
 }
 
+/// The stress resolution of a wave curve from k, as a stress: rho c^2 (elastic c). One ulp of the
+/// density behind the wave moves sigma by eps rho c^2 (d sigma / d rho = -c^2 at the acoustic limit),
+/// and sigma at a fixed density carries the same absolute round-off (A(rho) of a Mie-Grueneisen EOS
+/// is rho0 a0^2 f(eta) with eta rounded), so no sigma is resolved better than eps rho c^2, at any
+/// stress level: at sigma ~ 0 that is ~3e-5 Pa in copper. As the outer root's floor it stops the
+/// iteration at Tolerances::sigma_step rho c^2, the resolution the inner density iteration stops at
+/// (Tolerances::rho_step). A floor relative to |sigma| alone would vanish at sigma ~ 0, and the Newton
+/// steps of a round-off-sized jump there would wander in that noise until max_iter.
+template <LinearEos E>
+double stress_resolution(const Medium<E>& m, const ThermoState& k) {
+  return k.rho * sound_speed2(m, k.rho, k.e, k.s, false);
+}
+
 /// Step 2 (the outer root): G(sigma) is increasing; g(s) returns {G, dG/dsigma} (the sides' analytic
 /// du/dsigma), nullopt beyond a side's tension end; `reachable` is a sigma both curves reach.
 /// Newton from the acoustic guess sigma0, safeguarded by the bracket it accumulates (bisection when a
 /// step leaves it; expansion by `width` x 4^k while one end is open); stops when the step is below
-/// Tolerances::sigma_step of max(|sigma|, floor). An unreachable sigma is an upper end of the bracket;
+/// Tolerances::sigma_step of max(|sigma|, floor) (floor: at least the stress resolution of the curves,
+/// stress_resolution). An unreachable sigma is an upper end of the bracket;
 /// if the bracket closes on the tension end with G < 0 the sides separate: cavitation.
 template <class Fn>
 double root_in_sigma(Fn&& g, double reachable, double sigma0, double width, double floor, const char* cavitation) {
@@ -132,7 +146,8 @@ ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, c
   const double amp = std::fmax(std::abs(kl.sigma() - kr.sigma()), zl * zr / (zl + zr) * std::abs(kl.u - kr.u));
   const double width = std::fmax(std::fmax(std::abs(sigma0 - kl.sigma()), std::abs(sigma0 - kr.sigma())),
                                  1e-6 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma()))) + 1e-300);
-  const double floor = 1e-3 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma())));
+  const double floor = std::fmax(1e-3 * std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma()))),
+                                 std::fmax(stress_resolution(ml, kl), stress_resolution(mr, kr)));
   Follower<EL> fl{cl};
   Follower<ER> fr{cr};
   const auto g = [&](double s) -> std::optional<std::pair<double, double>> {
@@ -160,15 +175,24 @@ ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, c
   const CurvePoint pr = cr.at(sr->rho);
   // A root in sigma with u_L* != u_R*: near a vacuum end sigma(u) is flat (a stiffened gas tends to
   // p = -p_inf), so the iteration meets the tolerance in sigma while the curves' velocities are still
-  // apart: they meet only in the limit, i.e. the materials separate (fuzzer finding 8: one
-  // orientation returned such a "root" at p* = -p_inf, the mirror image cavitation). The bound is
-  // far above a converged root's residual (~1e-13 of the velocity scale) and far below the gap
-  // there (1e-1 of it). The velocity scale includes the stresses themselves (the root's tolerance is
-  // relative to them): with amp alone, two identical states had a zero scale and their root's 1e-16
-  // residual was reported as cavitation (found by ExactConsistency.AVanishingJumpMovesAtTheSoundSpeed).
+  // apart: they meet only in the limit, i.e. the materials separate. Such a gap is ~1e-1 of the
+  // velocity scale (findings item 8); the bound is 1e-6 of that scale, which includes the stresses
+  // themselves (the root's tolerance is relative to them), plus the velocity resolution of the two
+  // star states, u_roundoff.
+  // u_roundoff: each star velocity is the curve's u at a density that inverts sigma* only to
+  // Tolerances::rho_step (and sigma(rho) itself is a staircase of one ulp of rho, i.e. eps rho c^2
+  // per step: a weak-jump problem at sigma ~ 0 resolves sigma only to ~3e-5 Pa in copper), so u_K*
+  // carries rho_step rho* |du/drho| (= rho_step c on a fan, du/drho = c/rho), and its sum u_K + du
+  // the rounding of u itself. A jump of round-off size has a velocity scale of the same round-off
+  // size, so without this term its root's residual (one ulp of rho*: c eps ~ 1e-12 m/s; or one ulp
+  // of u) would read as a gap.
+  const auto du_drho = [](const SigmaPoint& q) { return std::abs(q.du_dsigma / q.drho_dsigma); };
+  double u_roundoff = Tolerances::rho_step * (sl->rho * du_drho(*sl) + sr->rho * du_drho(*sr) +
+                                              std::abs(pl.w.u) + std::abs(pr.w.u));
+  if (!std::isfinite(u_roundoff)) u_roundoff = 0.0;  // a non-finite slope must not switch the check off
   const double u_scale =
       std::abs(kl.u - kr.u) + std::fmax(amp, std::fmax(std::abs(kl.sigma()), std::abs(kr.sigma()))) / std::fmin(zl, zr);
-  if (std::abs(pl.w.u - pr.w.u) > 1e-6 * u_scale)
+  if (std::abs(pl.w.u - pr.w.u) > 1e-6 * u_scale + u_roundoff)
     throw PhysicsError(std::string(kCavitation) + " (the curves meet only at their tension end: u_L* - u_R* = " +
                        fmt(pl.w.u - pr.w.u) + " m/s at sigma* = " + fmt(sigma) + ")");
   ExactSolution out;
@@ -200,7 +224,7 @@ ExactSolution solve_half(const State& w, const Medium<E>& m, Side side, bool imp
     const double s0 = side == Side::left ? k.sigma() + z * (value - k.u) : k.sigma() - z * (value - k.u);
     const double amp = z * std::abs(value - k.u);
     const double width = std::fmax(std::abs(s0 - k.sigma()), 1e-6 * std::fmax(amp, std::abs(k.sigma())) + 1e-300);
-    const double floor = 1e-3 * std::fmax(amp, std::abs(k.sigma()));
+    const double floor = std::fmax(1e-3 * std::fmax(amp, std::abs(k.sigma())), stress_resolution(m, k));
     Follower<E> f{c};
     const auto g = [&](double s) -> std::optional<std::pair<double, double>> {
       const auto p = f(s);
