@@ -734,6 +734,11 @@ class SideCurve {
       const double start = tension ? hi : lo;
       const Local ls = local(start);
       rho = start + (ls.sigma - target) / (-ls.dsigma);
+      // A target within one ulp of rho of the piece's start (a round-off-sized jump) rounds the
+      // acoustic step to zero: start from the neighbouring density, not from the bisection
+      // fallback, which on a long piece (no yield surface in reach: the fan runs to its c^2 = 0
+      // end) builds the fan's panels far out to the sound-speed limit for a sub-ulp target.
+      if (rho == start) rho = std::nextafter(start, tension ? lo : hi);
       if (!(rho > lo && rho < hi)) rho = tension ? std::fmax(0.5 * start, 0.5 * (lo + hi)) : 0.5 * (lo + std::fmin(hi, 2.0 * start));
     }
     bool lo_checked = !tension || lo == rho_t_;  // the tension end: checked before the bracket relies on it
