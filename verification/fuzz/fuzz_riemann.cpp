@@ -16,6 +16,9 @@
 //   MHLLCEP with exact-shock speeds equals the exact (u*, sigma*) whenever the exact solution has
 //   no fan (the paper's "theoretically accurate if the nonlinear waves are only shocks"), for
 //   solids and gases alike.
+// Round-off neighbours (exact solver, exact-shock speeds): each state against itself with its
+// density 3 ulps higher at the same specific energy has a solution, and the exact one is the common
+// state up to round-off (check_roundoff_neighbour; findings item 13).
 // Not asserted (findings/README.md, item 1): positivity and the fan bound lambda_left <= u* <=
 // lambda_right for MHLLCEP/HLLCE with a gas on either side (Toro's test 2 gives p* = -1.1 where the
 // exact p* is 0.0019): the linearised HLLC star state has no positivity guarantee there.
@@ -25,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include "ep1d/core/error.hpp"
 #include "ep1d/core/material.hpp"
@@ -102,6 +106,40 @@ double impedance(const Material& m, const State& w) {
   return with_medium(m, [&](const auto& md) { return w.rho * std::sqrt(elastic_sound_speed2(md, w)); });
 }
 
+/// A state against itself with its density 3 ulps higher at the same specific energy (neighbouring
+/// cells of undisturbed material in a scheme differ so) has a solution, whatever the stress level:
+/// no PhysicsError, and for the exact solver u*, sigma* the common state within 16 of its round-off
+/// scales: eps (c + |u|) in u, eps (rho c^2 + |sigma| + |s| + Z |u|) in sigma (one ulp of rho moves
+/// sigma by eps rho c^2; exact_roundoff_test.cpp measures <= 3). Only where a solve runs the exact
+/// solver (the exact solver itself, or exact-shock speeds); findings item 13.
+void check_roundoff_neighbour(RiemannSolverKind solver, WaveSpeeds ws, const State& w, const Material& m) {
+  if (solver != RiemannSolverKind::exact && ws != WaveSpeeds::exact_shock) return;
+  State n = w;
+  for (int k = 0; k < 3; ++k) n.rho = std::nextafter(n.rho, HUGE_VAL);
+  n.p = pressure(m.eos, n.rho, internal_energy(m.eos, w.rho, w.p));
+  try {
+    io::validate_state(n, m, "neighbour");
+  } catch (const InputError&) {
+    return;
+  }
+  RiemannResult x;
+  try {
+    x = solve_riemann(solver, ws, w, n, m, m);
+  } catch (const PhysicsError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    fail("a PhysicsError for states within round-off of each other", w, n, m, m);
+  }
+  if (solver != RiemannSolverKind::exact) return;
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double c = std::sqrt(with_medium(m, [&](const auto& md) { return elastic_sound_speed2(md, w); }));
+  const double z = w.rho * c;
+  if (!(std::abs(x.u_star - w.u) <= 16.0 * eps * (c + std::abs(w.u))))
+    fail("round-off neighbours: u* is not the common u", w, n, m, m);
+  if (!(std::abs(x.sigma_star - w.sigma()) <=
+        16.0 * eps * (z * c + std::abs(w.sigma()) + std::abs(w.s) + z * std::abs(w.u))))
+    fail("round-off neighbours: sigma* is not the common sigma", w, n, m, m);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -118,6 +156,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const InputError&) {
     return 0;  // not a physical state: bad input, rejected before any solver
   }
+  check_roundoff_neighbour(solver, ws, l, ml);
+  check_roundoff_neighbour(solver, ws, r, mr);
   RiemannResult a, m;
   try {
     a = solve_riemann(solver, ws, l, r, ml, mr);
