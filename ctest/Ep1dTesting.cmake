@@ -28,6 +28,7 @@ cmake_language(EVAL CODE "${EP1D_TIMEOUT_RULE}")
 
 set(EP1D_SCENES_DIR ${PROJECT_SOURCE_DIR}/verification/scenes)
 set(EP1D_GOLDEN_DIR ${PROJECT_SOURCE_DIR}/golden)
+set(EP1D_FAMILIES_DIR ${PROJECT_SOURCE_DIR}/verification/families)
 
 # ep1d_add_gtest(<target> SOURCES <files...> LABELS <labels...> [TIMEOUT <seconds>])
 # A GoogleTest executable linked against the library and the shared test support; its tests are
@@ -40,7 +41,7 @@ function(ep1d_add_gtest target)
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ep1d::lib ep1d_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
-    EP1D_SCENES_DIR="${EP1D_SCENES_DIR}" EP1D_GOLDEN_DIR="${EP1D_GOLDEN_DIR}"
+    EP1D_SCENES_DIR="${EP1D_SCENES_DIR}" EP1D_GOLDEN_DIR="${EP1D_GOLDEN_DIR}" EP1D_FAMILIES_DIR="${EP1D_FAMILIES_DIR}"
     EP1D_CLI="$<TARGET_FILE:ep1d>")
   add_dependencies(${target} ep1d)
   # NO_PRETTY_VALUES: named parameter instances keep their names (CMake 3.25 would otherwise append

@@ -62,5 +62,6 @@ int cmd_converge(std::span<const std::string> args);
 int cmd_exact(std::span<const std::string> args);
 int cmd_compare(std::span<const std::string> args);
 int cmd_bench(std::span<const std::string> args);
+int cmd_family(std::span<const std::string> args);
 
 }  // namespace ep1d::cli

@@ -6,7 +6,7 @@
 namespace ep1d::cli {
 
 std::span<const Command> commands() {
-  static constexpr std::array<Command, 9> kCommands{{
+  static constexpr std::array<Command, 10> kCommands{{
       {"riemann", "solve Riemann problems (one, or a batch file of JSON lines)",
        "ep1d riemann --solver NAME [--wave-speeds NAME] --left STATE --right STATE\n"
        "ep1d riemann --solver NAME [--wave-speeds NAME] --batch FILE\n"
@@ -19,6 +19,12 @@ std::span<const Command> commands() {
        "ep1d converge SCENE.json --cells 50,100,200,400 [--reference exact | --reference-cells N | --reference-file F]\n"
        "              [--normalisation absolute|paper] [--set PATH=VALUE]... [--threads N] [--out FILE]",
        cmd_converge},
+      {"family", "scene families: list the generated members, write them as scenes, check convergence on every member",
+       "ep1d family list FAMILY.json [--json]\n"
+       "ep1d family write FAMILY.json --out-dir DIR\n"
+       "ep1d family check FAMILY.json [--tier full|fast] [--member PREFIX]... [--sample K] [--cells N,...] [--set PATH=VALUE]...\n"
+       "                  [--threads N] [--out FILE] [--markdown FILE] [--verbose]",
+       cmd_family},
       {"compare", "one scene, several Riemann solvers side by side: errors, interface sigma jump, cost",
        "ep1d compare SCENE.json [--solvers mhllcep,hllce] [--cells N] [--set PATH=VALUE]... [--reference-file F]",
        cmd_compare},

@@ -1,7 +1,7 @@
 # The verification harness (solver/src/harness): the order engine, the golden differ, and the
 # campaign-level checks built on them — Table 5.1 and the goldens of every scene.
 ep1d_add_gtest(ep1d_harness_tests
-  SOURCES convergence_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
+  SOURCES convergence_test.cpp families_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
   LABELS unit convergence)
 
 # ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------
@@ -42,6 +42,21 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
   "  set_tests_properties(Table51.CharacteristicLiuRelativeKeepsItsMeasuredOrders PROPERTIES\n"
   "    FIXTURES_REQUIRED \"accuracy_characteristic-liu-relative-2000\" LABELS \"convergence;slow\")\n"
   "endif()\n")
+
+# ---- Scene families (verification/families, harness/families.hpp) ------------------------------
+# The default scheme on every member to N = 3200 (slow), and on the family's fast sample (fast tier):
+# each exits 1 when a member misses a criterion that the family file does not record as a shortfall.
+file(GLOB EP1D_FAMILY_FILES CONFIGURE_DEPENDS ${EP1D_FAMILIES_DIR}/*.json)
+foreach(family_file ${EP1D_FAMILY_FILES})
+  get_filename_component(family ${family_file} NAME_WE)
+  ep1d_add_cli_test(families.${family}.fast
+    COMMAND family check verification/families/${family}.json --tier fast --threads 2
+    LABELS convergence TIMEOUT 300)
+  ep1d_add_cli_test(families.${family}.full
+    COMMAND family check verification/families/${family}.json --tier full --threads 2
+            --out ${EP1D_STUDIES_DIR}/family-${family}.json
+    LABELS convergence slow TIMEOUT 2400)
+endforeach()
 
 # ---- Goldens of every scene (golden/README.md) ----------------------------------------------------
 file(GLOB EP1D_SCENE_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/*.json)

@@ -1,7 +1,8 @@
 // Material factories and the built-in material table.
 // References: NOTES.md section 2 item 5 (copper, aluminium: Wilkins 1963; Udaykumar et al. 2003);
 // D. J. Steinberg, "Equation of state and strength properties of selected materials",
-// LLNL UCRL-MA-106439 (1996) (tantalum, stainless steel 304).
+// LLNL UCRL-MA-106439 (1996) (tantalum, stainless steel 304, tungsten, lead, beryllium, nickel,
+// molybdenum: rho0, C0 -> a0, S1 -> s, Gamma0, G0 -> mu, Y0; the scene families span them).
 #include "ep1d/core/material.hpp"
 
 #include <array>
@@ -78,11 +79,16 @@ struct Builtin {
 };
 
 // rho0 [kg/m^3], a0 [m/s], Gamma0, s, mu [Pa], Y0 [Pa].
-constexpr std::array<Builtin, 4> kBuiltins{{
+constexpr std::array<Builtin, 9> kBuiltins{{
     {"copper", 8930.0, 3940.0, 2.0, 1.49, 4.5e10, 9.0e7},         // NOTES 2.5 (paper 5.2)
     {"aluminium", 2785.0, 5328.0, 2.0, 1.338, 2.76e10, 3.0e8},    // NOTES 2.5 (paper 5.3)
     {"tantalum", 16690.0, 3414.0, 1.67, 1.201, 6.9e10, 7.7e8},    // Steinberg 1996
     {"steel-304", 7900.0, 4570.0, 1.93, 1.49, 7.7e10, 3.4e8},     // Steinberg 1996 (SS 304)
+    {"tungsten", 19300.0, 4029.0, 1.67, 1.237, 1.6e11, 2.2e9},    // Steinberg 1996 (hard)
+    {"lead", 11340.0, 2006.0, 2.74, 1.429, 8.6e9, 8.0e6},         // Steinberg 1996 (soft, weak)
+    {"beryllium", 1850.0, 7998.0, 1.11, 1.124, 1.51e11, 3.3e8},   // Steinberg 1996 (light, stiff)
+    {"nickel", 8900.0, 4650.0, 1.93, 1.445, 8.55e10, 1.4e8},      // Steinberg 1996
+    {"molybdenum", 10200.0, 5143.0, 1.59, 1.255, 1.25e11, 1.6e9}, // Steinberg 1996
 }};
 
 constexpr std::array<std::string_view, kBuiltins.size()> kBuiltinNames = [] {

@@ -38,6 +38,7 @@ void with_reconstruction(const Options& o, F&& f) {
       case WenoWeights::z: return f(WenoTag<WenoWeights::z, V>{});
       case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V>{});
       case WenoWeights::z4: return f(WenoTag<WenoWeights::z4, V>{});
+      case WenoWeights::z_squared: return f(WenoTag<WenoWeights::z_squared, V>{});
       case WenoWeights::liu: break;
     }
     return f(WenoTag<WenoWeights::liu, V>{});
@@ -93,7 +94,7 @@ struct LagrangianScheme::Impl {
   }
 
   /// The stencil's stand-in for cell begin-1 (left) or end (right) of a segment (layer 1), and for
-  /// begin-2 or end+1 (layer 2, read only by the four-point z4 weights). Layer 2 applies the same
+  /// begin-2 or end+1 (layer 2, read only by the four-point weights z4 and z-squared). Layer 2 applies the same
   /// rule one cell further out: a boundary mirrors (wall, piston) or copies (free, transmissive) the
   /// second cell from the end, an interface takes sigma and u from the neighbour's second cell and
   /// p, rho from the own second cell; a one-cell segment or neighbour repeats layer 1.
@@ -165,7 +166,7 @@ struct LagrangianScheme::Impl {
         v << w.rho, w.u, w.p, w.s;
         return v;
       };
-      if constexpr (W == WenoWeights::z4) {
+      if constexpr (kFourPoint<W>) {
         // A five-cell window (the weights read u_{i-2} and u_{i+2}).
         const Arr4 g2l = v_of(segment_ghost(S, m, seg, true, 2)), g2r = v_of(segment_ghost(S, m, seg, false, 2));
         const auto at = [&](std::size_t k) {  // k = cell index + 2
@@ -183,7 +184,7 @@ struct LagrangianScheme::Impl {
           const double k = b.rho * b.c * b.c;
           Arr4 noise;
           noise << z4_noise_floor(b.rho), z4_noise_floor(b.c), z4_noise_floor(k), z4_noise_floor(k);
-          const FacePair d = weno3_z4_increments(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise);
+          const FacePair d = four_point_increments<W>(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise);
           const Arr4 fm = v0 + d.minus, fp = v0 + d.plus;
           store_faces(S, m, i, State{fm[0], fm[1], fm[2], fm[3]}, State{fp[0], fp[1], fp[2], fp[3]});
           vmm = vm;
@@ -212,8 +213,8 @@ struct LagrangianScheme::Impl {
         return q;
       };
       const auto q_ghost = [&](const State& w) { return Arr4(conserved(m, w).array()); };
-      // z4 reads two cells either side (a five-cell window); the others three.
-      constexpr bool four = W == WenoWeights::z4;
+      // The four-point weights read two cells either side (a five-cell window); the others three.
+      constexpr bool four = kFourPoint<W>;
       Arr4 qmm = Arr4::Zero(), qpp = Arr4::Zero();
       const auto at = [&](std::size_t k) {  // k = cell index + 2, within [begin, end + 4)
         if (k + 1 < seg.begin + 2) return qmm;
@@ -247,7 +248,7 @@ struct LagrangianScheme::Impl {
           // dimensionless acoustic amplitudes) for the noise floor
           Arr4 noise;
           noise << z4_noise_floor(b.rho), z4_noise_floor(b.rho * b.c * b.c), z4_noise_floor(1.0), z4_noise_floor(1.0);
-          f = weno3_z4_increments(cm - cmm, -cm, cp, cpp - cp, noise);
+          f = four_point_increments<W>(cm - cmm, -cm, cp, cpp - cp, noise);
         } else {
           f = weno3_increments<W>(-cm, cp);
         }
@@ -261,8 +262,8 @@ struct LagrangianScheme::Impl {
           // precursor plateau deficit, verification/scheme/convergence_test.cpp).
           if constexpr (four) {
             const double ns = z4_noise_floor(b.rho * b.c * b.c);
-            minus.s = weno3_z4(qp[3], q0[3], qm[3], qm2[3], ns);
-            plus.s = weno3_z4(qm[3], q0[3], qp[3], qp2[3], ns);
+            minus.s = four_point<W>(qp[3], q0[3], qm[3], qm2[3], ns);
+            plus.s = four_point<W>(qm[3], q0[3], qp[3], qp2[3], ns);
           } else {
             minus.s = weno3<W>(qp[3], q0[3], qm[3]);
             plus.s = weno3<W>(qm[3], q0[3], qp[3]);

@@ -81,7 +81,10 @@ struct PlateauStudy {
   /// as converged).
   [[nodiscard]] bool falling(double slack = 1.0) const;
 };
-inline constexpr double kPlateauRoundOff = 1e-10;  ///< relative errors at or below this are converged
+/// Relative plateau errors at or below this count as converged: four orders below the criterion
+/// (1e-4), and above the floor the runs reach in undisturbed states (1e-9 of the velocity scale: the
+/// WENO noise floor, 1e-10 of a field's scale, and the exact solver's root tolerance).
+inline constexpr double kPlateauRoundOff = 1e-8;
 
 [[nodiscard]] io::OrderedJson to_json(const PlateauStudy& p);
 /// One Markdown table of every region's errors at every level.

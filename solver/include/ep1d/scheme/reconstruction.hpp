@@ -33,7 +33,7 @@ namespace ep1d::scheme {
 /// Candidates p0 = (3u_i - u_{i-1})/2, p1 = (u_i + u_{i+1})/2, ideal weights d0 = 1/3, d1 = 2/3.
 template <WenoWeights W>
 [[nodiscard]] inline double weno3(double um, double u0, double up) noexcept {
-  static_assert(W != WenoWeights::z4, "z4 reads four cells: weno3_z4");
+  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point<W>");
   constexpr double d0 = 1.0 / 3.0, d1 = 2.0 / 3.0;
   const double p0 = 0.5 * (3.0 * u0 - um);
   const double p1 = 0.5 * (u0 + up);
@@ -122,6 +122,31 @@ struct Z4 {
   return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
 }
 
+/// WENO3 with the WENO3-Z indicator squared (`z-squared`): u_{i+1/2}^- from (u_{i-1}, u_i, u_{i+1},
+/// u_{i+2}). The candidates, ideal weights, floor and noise are z4's; the global indicator is
+/// Don & Borges' (2013) three-point tau = |beta_0 - beta_1| instead of z4's four-point third
+/// difference:
+///   alpha_k = d_k (1 + (tau / (beta_k + kappa S + noise))^2),   tau = |q0^2 - q1^2|.
+/// Properties, against z4:
+///  - a smeared shock (three or four cells) has tau of the order of its squared jump in every cell of
+///    the transition, where z4's third difference can be small: the weights stay one-sided through
+///    the whole shock, and the post-shock ringing that unloads a plastic zone inside its yield
+///    surface (paper (2.9), radial return (3.40)) is not excited. Measured on tungsten onto
+///    beryllium at 1000 m/s (N = 1600): yield deficit behind the plastic shock 2e-3 (z4: 0.45), star
+///    stress error 1.5e-5 (z4: 1.5e-3);
+///  - at a smooth extremum tau / beta is O(1), so the weights leave the ideal ones there and the
+///    smooth accuracy test is second order (Table 5.1 L1 orders 2.1-2.4, errors ~100x z4's): the
+///    price of the first property. `ep1d list` says so.
+/// The mirror (u_{i+1}, u_i, u_{i-1}, u_{i-2}) gives u_{i-1/2}^+.
+[[nodiscard]] inline double weno3_zsq(double um, double u0, double up, double upp, double noise = 0.0) noexcept {
+  const double q0 = u0 - um, q1 = up - u0, q2 = upp - up;
+  const double tau = std::abs(q0 * q0 - q1 * q1);
+  const double floor = Z4::kappa * (q0 * q0 + q1 * q1 + q2 * q2) + noise + Z4::eps;
+  const double r0 = tau / (q0 * q0 + floor), r1 = tau / (q1 * q1 + floor);
+  const double g0 = 1.0 + r0 * r0, g1 = 1.0 + r1 * r1;
+  return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
+}
+
 /// Four fields at once (the characteristic or primitive components of one cell), for the sweeps.
 using Arr4 = Eigen::Array<double, 4, 1>;
 
@@ -138,7 +163,7 @@ struct FacePair {
 /// so the weighted sum is cross-multiplied: (B1 q0 + 2 B0 q1) / (2 (B1 + 2 B0)), one division a face.
 template <WenoWeights W>
 [[nodiscard]] EP1D_INLINE FacePair weno3_increments(const Arr4& q0, const Arr4& q1) noexcept {
-  static_assert(W != WenoWeights::z4, "z4 reads four cells: weno3_z4_increments");
+  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point_increments<W>");
   if constexpr (W == WenoWeights::z) {
     // Don-Borges 2013 WENO-Z, eps = 1e-40: alpha_k = d_k (1 + tau / (beta_k + eps)).
     constexpr double eps = 1e-40;
@@ -184,6 +209,37 @@ template <WenoWeights W>
   // x_{i-1/2}^+: the mirror, candidates -q1/2 (d = 1/3, beta = q1^2), -q0/2 (d = 2/3, beta = q0^2).
   const Arr4 g0m = 1.0 + (tm / (b1 + fm)).square(), g1m = 1.0 + (tm / (b0 + fm)).square();
   return {-0.5 * (g0m * q1 + 2.0 * g1m * q0) / (g0m + 2.0 * g1m), 0.5 * (g0p * q0 + 2.0 * g1p * q1) / (g0p + 2.0 * g1p)};
+}
+
+/// Both faces of cell i with the `z-squared` weights (weno3_zsq is the scalar reference); the same
+/// arguments as weno3_z4_increments. Both faces share tau = |q0^2 - q1^2| and the betas, swapped.
+[[nodiscard]] EP1D_INLINE FacePair weno3_zsq_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
+                                                        const Arr4& noise) noexcept {
+  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
+  const Arr4 tau = (b0 - b1).abs();
+  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
+  const Arr4 g0p = 1.0 + (tau / (b0 + fp)).square(), g1p = 1.0 + (tau / (b1 + fp)).square();
+  const Arr4 g0m = 1.0 + (tau / (b1 + fm)).square(), g1m = 1.0 + (tau / (b0 + fm)).square();
+  return {-0.5 * (g0m * q1 + 2.0 * g1m * q0) / (g0m + 2.0 * g1m), 0.5 * (g0p * q0 + 2.0 * g1p * q1) / (g0p + 2.0 * g1p)};
+}
+
+/// The four-point weights (z4, z-squared) by tag: both faces, and the scalar reference.
+template <WenoWeights W>
+inline constexpr bool kFourPoint = W == WenoWeights::z4 || W == WenoWeights::z_squared;
+
+template <WenoWeights W>
+[[nodiscard]] EP1D_INLINE FacePair four_point_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
+                                                         const Arr4& noise) noexcept {
+  static_assert(kFourPoint<W>);
+  if constexpr (W == WenoWeights::z4) return weno3_z4_increments(qm, q0, q1, qp, noise);
+  else return weno3_zsq_increments(qm, q0, q1, qp, noise);
+}
+
+template <WenoWeights W>
+[[nodiscard]] inline double four_point(double um, double u0, double up, double upp, double noise) noexcept {
+  static_assert(kFourPoint<W>);
+  if constexpr (W == WenoWeights::z4) return weno3_z4(um, u0, up, upp, noise);
+  else return weno3_zsq(um, u0, up, upp, noise);
 }
 
 /// Both face values of cell i from (u_{i-1}, u_i, u_{i+1}), four fields at a time.

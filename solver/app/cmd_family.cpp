@@ -1,0 +1,140 @@
+// ep1d family — scene families (harness/families.hpp): list the members, write them as scene files,
+// check that a scheme converges on every member.
+//   ep1d family list  FAMILY.json [--json]
+//   ep1d family write FAMILY.json --out-dir DIR
+//   ep1d family check FAMILY.json [--tier full|fast] [--member PREFIX]... [--sample K] [--cells 400,800,...]
+//                     [--set PATH=VALUE]... [--threads N] [--out FILE] [--markdown FILE]
+// check exits 1 when a member misses a criterion that is not a recorded shortfall (with --set, every
+// miss counts: the shortfalls are the default scheme's). Progress goes to stderr on a terminal.
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "cli.hpp"
+#include "ep1d/core/error.hpp"
+#include "ep1d/harness/families.hpp"
+#include "ep1d/harness/parallel.hpp"
+
+namespace ep1d::cli {
+namespace {
+
+constexpr std::array<OptionSpec, 11> kSpecs{{
+    {"tier", true, false, "check: the family's tier, full (default: every member, to the finest N) or fast (a sample)"},
+    {"json", false, false, "list: JSON instead of a table"},
+    {"out-dir", true, false, "write: folder for the scene files"},
+    {"member", true, true, "check: only members whose name starts with PREFIX"},
+    {"sample", true, false, "check: K members spread evenly over the (selected) family"},
+    {"cells", true, false, "check: the ladder instead of the family's"},
+    {"set", true, true, "check: PATH=VALUE override of every member (e.g. scheme.weights=liu)"},
+    {"threads", true, false, "check: members in parallel (default 2)"},
+    {"out", true, false, "check: JSON results"},
+    {"markdown", true, false, "check: the Markdown table to a file too"},
+    {"verbose", false, false, "check: every member's plateau table"},
+}};
+
+std::vector<std::size_t> parse_cells(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) out.push_back(parse_count(item, "--cells"));
+  return out;
+}
+
+int list(const Args& args, const harness::FamilySpec& spec, const std::vector<harness::FamilyMember>& members) {
+  if (args.flag("json")) {
+    io::OrderedJson j = io::OrderedJson::array();
+    for (const auto& m : members)
+      j.push_back({{"name", m.name}, {"class", name_of(m.klass)}, {"left", m.left}, {"right", m.right}, {"speed", m.speed},
+                   {"velocity", m.velocity}, {"narrowest_plateau_cells", m.narrowest_plateau}});
+    std::cout << j.dump(1) << "\n";
+    return kExitOk;
+  }
+  std::cout << "Family `" << spec.name << "` (seed " << spec.seed << "): " << members.size() << " members.\n\n"
+            << "| member | class | speed / state | narrowest plateau at N = " << spec.tier("full").cells.back() << " |\n|---|---|---|---:|\n";
+  for (const auto& m : members)
+    std::cout << "| " << m.name << " | " << name_of(m.klass) << " | " << m.speed << " | " << m.narrowest_plateau << " |\n";
+  return kExitOk;
+}
+
+int write(const Args& args, const std::vector<harness::FamilyMember>& members) {
+  const std::string dir = args.required("out-dir");
+  std::filesystem::create_directories(dir);
+  for (const auto& m : members) {
+    std::string file = m.name;
+    for (char& c : file)
+      if (c == '/') c = '_';
+    io::write_file_atomic(dir + "/" + file + ".json", m.scene.dump(1) + "\n");
+  }
+  std::cerr << "ep1d family write: " << members.size() << " scenes in " << dir << "\n";
+  return kExitOk;
+}
+
+int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness::FamilyMember> members) {
+  const auto prefixes = args.values("member");
+  if (!prefixes.empty()) {
+    std::erase_if(members, [&](const harness::FamilyMember& m) {
+      return std::none_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return m.name.starts_with(p); });
+    });
+    if (members.empty()) throw InputError("--member", "no member of family \"" + spec.name + "\" starts with the given prefixes");
+  }
+  const harness::FamilyTier& tier = spec.tier(args.value("tier").value_or("full"));
+  if (tier.sample > 0) members = harness::sample_members(members, tier.sample);
+  if (const auto k = args.value("sample")) members = harness::sample_members(members, parse_count(*k, "--sample"));
+  const std::vector<std::size_t> cells = args.value("cells") ? parse_cells(*args.value("cells")) : tier.cells;
+  const unsigned threads = args.value("threads") ? static_cast<unsigned>(parse_count(*args.value("threads"), "--threads")) : 2u;
+  const std::vector<std::string> sets = args.values("set");
+
+  std::vector<harness::MemberCheck> checks(members.size());
+  harness::Progress progress("ep1d family check " + spec.name, members.size() * cells.size());
+  std::mutex m;
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t k = 0; k < members.size(); ++k)
+    jobs.emplace_back([&, k] {
+      checks[k] = harness::check_member(members[k], spec, tier, sets, args.value("cells") ? cells : std::vector<std::size_t>{}, 1);
+      std::lock_guard<std::mutex> lock(m);
+      progress.advance(cells.size());
+    });
+  harness::run_parallel(jobs, threads);
+  progress.finish();
+
+  std::ostringstream md;
+  md << "Family `" << spec.name << "`, tier " << tier.name << ", " << members.size() << " members, N = ";
+  for (std::size_t k = 0; k < cells.size(); ++k) md << (k ? ", " : "") << cells[k];
+  md << (sets.empty() ? ", the default scheme" : ", with");
+  for (const auto& s : sets) md << " `" << s << "`";
+  md << ".\n\n" << harness::family_markdown(checks);
+  if (args.flag("verbose"))
+    for (const auto& c : checks)
+      if (c.study) md << "\n### " << c.member << "\n\n" << harness::plateau_markdown(c.study->plateaus, c.study->cells);
+  std::size_t failed = 0;
+  for (const auto& c : checks) failed += !c.passed();
+  md << "\n" << members.size() - failed << " passed, " << failed << " failed\n";
+  if (const auto out = args.value("out")) {
+    io::OrderedJson j{{"family", spec.name}, {"seed", spec.seed}, {"cells", cells}, {"sets", sets}};
+    io::OrderedJson list = io::OrderedJson::array();
+    for (const auto& c : checks) list.push_back(harness::to_json(c));
+    j["members"] = list;
+    io::write_file_atomic(*out, j.dump(1) + "\n");
+  }
+  if (const auto f = args.value("markdown")) io::write_file_atomic(*f, md.str());
+  std::cout << md.str();
+  return failed == 0 ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
+int cmd_family(std::span<const std::string> argv) {
+  const Args args(argv, kSpecs, 2);
+  const auto& pos = args.positional();
+  if (pos.size() != 2) throw InputError("family", "usage: ep1d family list|write|check FAMILY.json [options]");
+  const harness::FamilySpec spec = harness::load_family(pos[1]);
+  std::vector<harness::FamilyMember> members = harness::generate_family(spec);
+  if (pos[0] == "list") return list(args, spec, members);
+  if (pos[0] == "write") return write(args, members);
+  if (pos[0] == "check") return check(args, spec, std::move(members));
+  throw InputError("family", "unknown subcommand \"" + pos[0] + "\"; expected list, write or check");
+}
+
+}  // namespace ep1d::cli

@@ -1,0 +1,132 @@
+// Scene families (harness/families.hpp): the family file is strict data, generation is reproducible,
+// and every member is what the family promises (a Riemann-type scene with an exact solution whose
+// every constant state spans enough cells at the finest resolution, covering the classes, metals and
+// impact regimes it names). The convergence checks themselves run as CLI tests (CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "ep1d/core/error.hpp"
+#include "ep1d/exact/exact.hpp"
+#include "ep1d/harness/families.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d/scheme/scene.hpp"
+
+namespace ep1d::harness {
+namespace {
+
+const std::string kImpacts = std::string(EP1D_FAMILIES_DIR) + "/impacts.json";
+
+const FamilySpec& spec() {
+  static const FamilySpec s = load_family(kImpacts);
+  return s;
+}
+const std::vector<FamilyMember>& members() {
+  static const std::vector<FamilyMember> m = generate_family(spec());
+  return m;
+}
+
+bool has_wave(const exact::ExactSolution& sol, exact::WaveKind k) {
+  for (const auto& w : sol.waves())
+    if (w.kind == k) return true;
+  return false;
+}
+
+TEST(Families, GenerationIsReproducibleAndTheSeedMatters) {
+  const auto again = generate_family(spec());
+  ASSERT_EQ(again.size(), members().size());
+  for (std::size_t k = 0; k < again.size(); ++k) {
+    EXPECT_EQ(again[k].name, members()[k].name);
+    EXPECT_EQ(again[k].scene.dump(), members()[k].scene.dump()) << again[k].name;
+  }
+  FamilySpec other = spec();
+  other.seed += 1;
+  const auto shifted = generate_family(other);
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < std::min(shifted.size(), again.size()); ++k) same += shifted[k].scene.dump() == again[k].scene.dump();
+  EXPECT_LT(same, again.size() / 2) << "another seed draws other members";
+}
+
+TEST(Families, EveryMemberIsARiemannSceneWithWidePlateausAtTheFinestResolution) {
+  const std::size_t finest = spec().tier("full").cells.back();
+  for (const FamilyMember& m : members()) {
+    SCOPED_TRACE(m.name);
+    scheme::Scene s = io::parse_scene(m.scene);  // strict data: the scene parser accepts it
+    scheme::scale_cells(s, finest);
+    const ExactReference ref = exact_reference(s);  // one event, waves inside the domain until t_end
+    EXPECT_GE(m.narrowest_plateau, spec().min_plateau_cells);
+    EXPECT_GE(plateau_regions(ref).size(), 2u);
+  }
+}
+
+TEST(Families, TheFamilyCoversItsMetalsClassesAndImpactRegimes) {
+  std::set<std::string> metals, classes;
+  bool elastic_only = false, plastic = false, overdriven = false, fan = false;
+  for (const FamilyMember& m : members()) {
+    metals.insert(m.left);
+    if (!m.right.empty()) metals.insert(m.right);
+    classes.insert(std::string(name_of(m.klass)));
+    const ExactReference ref = exact_reference(io::parse_scene(m.scene));
+    const auto& sol = ref.solution;
+    if (m.klass == FamilyClass::impact && m.speed == "elastic") {
+      // Below v_HEL: elastic waves only.
+      EXPECT_FALSE(has_wave(sol, exact::WaveKind::plastic_shock) || has_wave(sol, exact::WaveKind::overdriven_shock)) << m.name;
+      elastic_only = true;
+    }
+    if (m.klass == FamilyClass::impact && m.speed == "above-hel") {
+      EXPECT_TRUE(has_wave(sol, exact::WaveKind::plastic_shock)) << m.name;
+      plastic = true;
+    }
+    if (m.klass == FamilyClass::impact && m.speed == "overdriven") {
+      EXPECT_TRUE(has_wave(sol, exact::WaveKind::overdriven_shock)) << m.name;
+      overdriven = true;
+    }
+    fan = fan || has_wave(sol, exact::WaveKind::elastic_rarefaction) || has_wave(sol, exact::WaveKind::plastic_rarefaction);
+  }
+  metals.erase("water");
+  EXPECT_GE(metals.size(), 8u) << "the family spans at least eight metals";
+  EXPECT_EQ(classes.size(), spec().classes.size() + 1) << "every class has members (impacts included)";
+  EXPECT_TRUE(elastic_only && plastic && overdriven) << "elastic-only, above-HEL and overdriven impacts";
+  EXPECT_TRUE(fan) << "releases: elastic and plastic fans";
+}
+
+TEST(Families, SampleTakesTheEndsAndSpreadsEvenly) {
+  const auto s = sample_members(members(), 5);
+  ASSERT_EQ(s.size(), 5u);
+  EXPECT_EQ(s.front().name, members().front().name);
+  EXPECT_EQ(s.back().name, members().back().name);
+  EXPECT_EQ(sample_members(members(), members().size() + 3).size(), members().size());
+}
+
+TEST(Families, TheFamilyFileIsStrictData) {
+  const io::Json good = io::read_json_file(kImpacts);
+  const auto rejects = [&](const std::function<void(io::Json&)>& edit, const std::string& field) {
+    io::Json j = good;
+    edit(j);
+    try {
+      (void)parse_family(j, "");
+      ADD_FAILURE() << "accepted a family with a bad " << field;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  rejects([](io::Json& j) { j["colour"] = "red"; }, "colour");
+  rejects([](io::Json& j) { j["materials"][0] = "aluminum"; }, "materials[0]");
+  rejects([](io::Json& j) { j["classes"][0] = "implosion"; }, "classes[0]");
+  rejects([](io::Json& j) { j["impact_speeds"][0] = "fast"; }, "impact_speeds[0]");
+  rejects([](io::Json& j) { j["tiers"]["full"]["cells"] = {800, 400}; }, "tiers.full.cells");
+  rejects([](io::Json& j) { j["tiers"]["fast"]["criteria"].erase("order_u"); }, "order_u");
+  rejects([](io::Json& j) { j["t_end"] = -1.0; }, "t_end");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "yield"}, {"bound", 1.0},
+                                        {"measured", 0.5}, {"reason", ""}}});
+  }, "reason");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "speed"}, {"bound", 1.0},
+                                        {"measured", 0.5}, {"reason", "r"}}});
+  }, "criterion");
+}
+
+}  // namespace
+}  // namespace ep1d::harness
