@@ -118,7 +118,7 @@ TEST(Plateau, ARegionNarrowerThanTheMinimumWindowIsNotMeasured) {
   EXPECT_EQ(measure_plateau(regions[1], scales, f.ref, f.exact, f.scene.t_end).cells, 0u);
 }
 
-TEST(Plateau, FallingNeedsTheFinestBelowTheCoarsestAndNoRise) {
+TEST(Plateau, FallingIsTheAsymptoteLoweringTheError) {
   PlateauStudy p;
   const auto level = [](double e) {
     PlateauError l;
@@ -129,7 +129,9 @@ TEST(Plateau, FallingNeedsTheFinestBelowTheCoarsestAndNoRise) {
   p.levels = {PlateauError{}, level(1e-3), level(4e-4), level(1e-4)};
   EXPECT_TRUE(p.falling());
   p.levels = {level(1e-3), level(2e-3), level(1e-4)};
-  EXPECT_FALSE(p.falling());  // rose on the way
+  EXPECT_TRUE(p.falling());   // a pre-asymptotic rise, then the asymptote
+  p.levels = {level(1e-3), level(1e-4), level(2e-4)};
+  EXPECT_FALSE(p.falling());  // the last refinement made it worse
   p.levels = {level(1e-3), level(1e-3)};
   EXPECT_FALSE(p.falling());  // flat: the figure does not improve with N
   p.levels = {level(1e-12), level(3e-12)};

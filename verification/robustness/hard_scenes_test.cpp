@@ -55,7 +55,8 @@ void expect_stable(const StabilityOutcome& o) {
 struct Case {
   const char* scene;
   std::vector<std::string> sets;
-  /// Measured at N = 400 (the scenes' own counts) on this branch, rho, u, p, s_xx, sigma (NaN: the
+  /// Measured at N = 400 (the scenes' own counts) with the default scheme (z-squared weights), rho,
+  /// u, p, s_xx, sigma (NaN: the
   /// field is not checked - s_xx in a fluid). The bounds are 1.5x these, with floors of 1e-4
   /// (L1_rel) and 2e-3 (overshoot, 0.2 % of the jump): room for round-off-level changes of the
   /// kernels (FMA, summation order) that move a shock by a fraction of a cell, while a lost order of
@@ -90,31 +91,30 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, HardScene,
     ::testing::Values(
         // Overdriven impacts: one shock each way (the plastic shock outruns the precursor).
-        Case{"overdriven-al-al", {}, {3.949e-3, 1.580e-3, 2.919e-3, 3.943e-2, 2.974e-3}, {0.0018, 0.0002, 0.0019, 0.0202, 0.0013}},
-        Case{"overdriven-cu-al", {}, {5.297e-4, 1.624e-3, 3.325e-3, 2.558e-2, 3.377e-3}, {0.0002, 0.0007, 0.0014, 0.0831, 0.0020}},
+        Case{"overdriven-al-al", {}, {5.414e-03, 2.174e-03, 3.975e-03, 2.363e-02, 4.082e-03}, {0.0002, 0.0000, 0.0005, 0.0000, 0.0002}},
+        Case{"overdriven-cu-al", {}, {7.545e-04, 2.286e-03, 4.609e-03, 1.639e-02, 4.703e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
         // Strong release: elastic precursors and plastic fans into ~4 GPa tension.
-        Case{"separation-cu", {}, {7.037e-3, 3.357e-3, 6.847e-3, 3.744e-2, 7.016e-3}, {0.0243, 0.0022, 0.0059, 0.0938, 0.0055}},
-        // Fluid limit: the piston without strength; the WENO3 piston start-up leaves a 6.6 % post-shock
-        // overshoot (the largest of all the hard scenes; with strength it is 1.3 %, piston-cfl09).
-        Case{"fluid-piston", {}, {5.503e-3, 5.483e-3, 5.483e-3, kNA, 5.483e-3}, {0.0654, 0.0656, 0.0661, kNA, 0.0661}},
-        Case{"sod", {}, {1.766e-3, 2.986e-3, 1.646e-3, kNA, 1.646e-3}, {0.0005, 0.0006, 0.0007, kNA, 0.0007}},
-        Case{"toro-1", {}, {1.781e-3, 3.031e-3, 1.658e-3, kNA, 1.658e-3}, {0.0006, 0.0007, 0.0008, kNA, 0.0008}},
+        Case{"separation-cu", {}, {8.138e-03, 3.965e-03, 7.920e-03, 1.530e-02, 8.018e-03}, {0.0233, 0.0000, 0.0031, 0.0000, 0.0000}},
+        // Fluid limit: the piston without strength (no post-shock overshoot with the z-squared weights).
+        Case{"fluid-piston", {}, {6.076e-03, 6.036e-03, 6.035e-03, kNA, 6.035e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"sod", {}, {2.145e-03, 3.659e-03, 1.962e-03, kNA, 1.962e-03}, {0.0000, 0.0021, 0.0000, kNA, 0.0000}},
+        Case{"toro-1", {}, {2.154e-03, 3.689e-03, 1.968e-03, kNA, 1.968e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
         // Toro 2 (the 123 problem): with characteristic WENO3 some reconstructed face states of the
         // near-vacuum centre have c^2 <= 0; those nodes fall back to the cell averages
         // (retry_node_first_order in scheme/lagrangian.cpp). Before that fallback the default run
         // stopped at step 3; with primitive variables it always ran.
-        Case{"toro-2", {}, {3.473e-3, 1.525e-2, 3.930e-3, kNA, 3.930e-3}, {0.0018, 0.0001, 0.0004, kNA, 0.0004}},
-        Case{"toro-2", {"scheme.variables=primitive"}, {2.579e-3, 1.341e-2, 4.119e-3, kNA, 4.119e-3}, {0.0005, 0.0001, 0.0006, kNA, 0.0006}},
-        Case{"toro-3", {}, {7.796e-4, 2.420e-3, 1.029e-3, kNA, 1.029e-3}, {0.0125, 0.0045, 0.0009, kNA, 0.0009}},
-        Case{"toro-4", {}, {8.885e-4, 2.511e-3, 1.079e-3, kNA, 1.079e-3}, {0.0064, 0.0106, 0.0009, kNA, 0.0009}},
-        // Toro 5: the density overshoots by 8 % at the contact (the Lagrangian scheme's start-up error of
-        // two colliding shocks).
-        Case{"toro-5", {}, {2.023e-3, 1.287e-3, 1.581e-3, kNA, 1.581e-3}, {0.0817, 0.0000, 0.0067, kNA, 0.0067}},
+        Case{"toro-2", {}, {3.840e-03, 2.201e-02, 4.019e-03, kNA, 4.019e-03}, {0.0027, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-2", {"scheme.variables=primitive"}, {3.150e-03, 1.261e-02, 5.453e-03, kNA, 5.453e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-3", {}, {8.132e-04, 2.656e-03, 1.133e-03, kNA, 1.133e-03}, {0.0118, 0.0019, 0.0000, kNA, 0.0000}},
+        Case{"toro-4", {}, {9.011e-04, 2.715e-03, 1.172e-03, kNA, 1.172e-03}, {0.0087, 0.0034, 0.0000, kNA, 0.0000}},
+        // Toro 5: the density overshoots by 17 % at the contact (the Lagrangian scheme's start-up error of
+        // two colliding shocks; 8 % with the liu weights, the only hard scene the z-squared weights make worse).
+        Case{"toro-5", {}, {2.897e-03, 1.887e-03, 2.074e-03, kNA, 2.074e-03}, {0.1720, 0.0000, 0.0119, kNA, 0.0119}},
         // Extreme impedance ratio (~3000): ideal gas against copper. The velocity jump is small (the
-        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 16 % of it (0.38
-        // m/s, cell 87). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
-        Case{"gas-drives-copper", {}, {2.180e-6, 1.318e-2, 3.030e-3, 4.337e-3, 4.339e-3}, {0.0000, 0.1611, 0.0265, 0.0654, 0.0651}},
-        Case{"piston-cfl09", {}, {7.035e-3, 6.501e-3, 7.060e-3, 2.439e-2, 6.987e-3}, {0.0102, 0.0117, 0.0130, 0.0495, 0.0133}}),
+        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 2 % of it (16 % with
+        // the liu weights). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
+        Case{"gas-drives-copper", {}, {2.336e-06, 1.050e-02, 3.243e-03, 4.646e-03, 4.643e-03}, {0.0000, 0.0201, 0.0000, 0.0000, 0.0000}},
+        Case{"piston-cfl09", {}, {6.764e-03, 6.770e-03, 6.750e-03, 7.808e-03, 6.812e-03}, {0.0012, 0.0000, 0.0049, 0.0000, 0.0000}}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string n = p.param.scene;
       if (!p.param.sets.empty()) n += "_primitive";

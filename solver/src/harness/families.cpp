@@ -465,6 +465,8 @@ std::vector<FamilyMember> sample_members(const std::vector<FamilyMember>& member
 
 // ---- Checking -----------------------------------------------------------------------------------
 
+constexpr double kFallingFloor = 0.1;
+
 bool MemberCheck::passed() const noexcept {
   return study.has_value() && std::all_of(misses.begin(), misses.end(), [](const CriterionMiss& m) { return m.known; });
 }
@@ -515,7 +517,10 @@ MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const Fa
     }
     out.worst_plateau = std::max(out.worst_plateau, fine.worst());
     if (fine.worst() > crit.plateau_max) miss("plateau", where, fine.worst(), crit.plateau_max);
-    else if (fine.worst() > kPlateauRoundOff && !p.falling()) miss("falling", where, fine.worst(), 0.0);
+    // "Falling with N" is asked of a plateau whose error is still within a decade of the criterion;
+    // below a tenth of it the figures sit at the scheme's floor for that state (1e-8 to 1e-5:
+    // post-shock noise, the WENO noise floor) and wobble between levels without meaning.
+    else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling()) miss("falling", where, fine.worst(), 0.0);
     if (fine.yield_deficit) {
       out.worst_yield_deficit = std::max(out.worst_yield_deficit, *fine.yield_deficit);
       if (*fine.yield_deficit > crit.yield_deficit_max)

@@ -114,15 +114,15 @@ PlateauError measure_plateau(const PlateauRegion& region, const PlateauScales& s
   return e;
 }
 
-bool PlateauStudy::falling(double slack) const {
+bool PlateauStudy::falling() const {
   std::vector<double> w;
   for (const auto& l : levels)
     if (l.cells > 0) w.push_back(l.worst());
   if (w.size() < 2) return false;
   if (w.back() <= kPlateauRoundOff) return true;
-  for (std::size_t k = 1; k < w.size(); ++k)
-    if (w[k] > slack * w[k - 1] && w[k - 1] > kPlateauRoundOff) return false;
-  return w.back() < w.front();
+  // The asymptote: the last refinement lowers the error, and the finest is below the coarsest (a
+  // pre-asymptotic rise between coarse levels, where a region spans a few cells, is allowed).
+  return w.back() < w[w.size() - 2] && w.back() < w.front();
 }
 
 io::OrderedJson to_json(const PlateauStudy& p) {

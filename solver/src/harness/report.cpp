@@ -19,6 +19,7 @@
 #include "ep1d/harness/bench.hpp"
 #include "ep1d/harness/compare.hpp"
 #include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/families.hpp"
 #include "ep1d/harness/parallel.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/harness/stability.hpp"
@@ -183,6 +184,7 @@ const std::vector<Config>& configs() {
   static const std::vector<Config> c = {
       {"mhllcep weno3", {"scheme.riemann=mhllcep"}},
       {"hllce weno3", {"scheme.riemann=hllce"}},
+      {"mhllcep weno3-liu (paper)", {"scheme.riemann=mhllcep", "scheme.weights=liu"}},
       {"mhllcep weno3-z4", {"scheme.riemann=mhllcep", "scheme.weights=z4"}},
       {"hllce weno3-z4", {"scheme.riemann=hllce", "scheme.weights=z4"}},
       {"mhllcep first-order", {"scheme.riemann=mhllcep", "scheme.reconstruction=first-order", "scheme.time=euler"}},
@@ -223,6 +225,136 @@ scheme::Scene load_scene(const std::string& file, const std::vector<std::string>
   return sc;
 }
 
+/// families.md: every family of verification/families, checked with the default scheme (its full
+/// tier, to the finest N), the paper's configuration and HLLCE (on the full ladder less its finest
+/// level, to keep the campaign within minutes), as maps over material pair x impact speed and a table
+/// of the other classes.
+std::string families_report(const ReportSpec& spec, const std::string& stamp, const fs::path& data) {
+  struct FamilyConfig {
+    std::string label;
+    std::vector<std::string> sets;
+    bool full;  ///< the full tier's ladder (else without its finest level)
+  };
+  const std::vector<FamilyConfig> cfgs = {
+      {"default (MHLLCEP, z-squared weights)", {}, true},
+      {"the paper's configuration (MHLLCEP, liu weights)", {"scheme.weights=liu"}, false},
+      {"HLLCE (z-squared weights)", {"scheme.riemann=hllce"}, false},
+      {"MHLLCEP, z4 weights", {"scheme.weights=z4"}, false},
+  };
+  const fs::path dir = fs::path(spec.scenes_dir).parent_path() / "families";
+  std::vector<fs::path> files;
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::ostringstream md;
+  md << "# Scene families\n\n" << stamp
+     << "Every family of `verification/families` (harness/families.hpp): seeded Riemann-type scenes, each with its exact"
+        " solution. For every constant state of the exact solution the *plateau error* is the worst relative error of"
+        " u, σ, ρ and s_xx over the state's interior (harness/plateau.hpp); behind a plastic wave the *yield deficit* is"
+        " 1 − |s_xx| / (2Y0/3). Orders are least-squares fits of the L1 errors over the ladder. The criteria are the"
+        " family's (its file): a member passes when it meets them, or misses only by a recorded shortfall.\n\n";
+  io::OrderedJson all = io::OrderedJson::array();
+  for (const fs::path& file : files) {
+    const FamilySpec fam = load_family(file.string());
+    const std::vector<FamilyMember> members = generate_family(fam);
+    const FamilyTier& full = fam.tier("full");
+    const std::vector<std::size_t> short_ladder(full.cells.begin(), full.cells.end() - 1);
+    std::vector<std::vector<MemberCheck>> checks(cfgs.size(), std::vector<MemberCheck>(members.size()));
+    std::size_t runs = 0;
+    for (const auto& c : cfgs) runs += members.size() * (c.full ? full.cells.size() : short_ladder.size());
+    Progress bar("ep1d report: family " + fam.name, runs);
+    std::mutex m;
+    std::vector<std::function<void()>> jobs;
+    for (std::size_t c = 0; c < cfgs.size(); ++c)
+      for (std::size_t k = 0; k < members.size(); ++k)
+        jobs.emplace_back([&, c, k] {
+          const auto& ladder = cfgs[c].full ? full.cells : short_ladder;
+          checks[c][k] = check_member(members[k], fam, full, cfgs[c].sets, cfgs[c].full ? std::vector<std::size_t>{} : ladder, 1);
+          std::lock_guard<std::mutex> lock(m);
+          bar.advance(ladder.size());
+        });
+    // The default's full ladders (the longest runs) first.
+    run_parallel(jobs, spec.threads);
+    bar.finish();
+
+    md << "## Family `" << fam.name << "` (seed " << fam.seed << ", " << members.size() << " members)\n\n"
+       << fam.description << "\n\nCriteria at the finest N: plateau errors ≤ " << sci(full.criteria.plateau_max)
+       << " and falling with N, yield deficit ≤ " << sci(full.criteria.yield_deficit_max) << ", L1 orders u ≥ "
+       << fix(full.criteria.order_u) << ", σ ≥ " << fix(full.criteria.order_sigma) << ", s_xx ≥ " << fix(full.criteria.order_s_xx)
+       << ".\n\n| configuration | ladder | members passing | plateau ≤ criterion | yield ≤ criterion | orders met |\n"
+          "|---|---|---:|---:|---:|---:|\n";
+    for (std::size_t c = 0; c < cfgs.size(); ++c) {
+      std::size_t pass = 0, plateau = 0, yield = 0, orders = 0;
+      for (const auto& x : checks[c]) {
+        if (!x.study) continue;
+        pass += x.passed();
+        plateau += x.worst_plateau <= full.criteria.plateau_max;
+        yield += x.worst_yield_deficit <= full.criteria.yield_deficit_max;
+        orders += x.order_u >= full.criteria.order_u && x.order_sigma >= full.criteria.order_sigma &&
+                  x.order_s_xx >= full.criteria.order_s_xx;
+      }
+      const auto& ladder = cfgs[c].full ? full.cells : short_ladder;
+      md << "| " << cfgs[c].label << " | " << ladder.front() << "–" << ladder.back() << " | " << pass << " / " << members.size()
+         << " | " << plateau << " | " << yield << " | " << orders << " |\n";
+    }
+    md << "\n(Only the default's figures are at the finest N; the others stop one level short, where plateau errors are"
+          " larger, so their pass counts against the finest-N criteria are lower bounds of what they would reach.)\n\n";
+    // Maps: impact pairs x speeds, worst plateau error / yield deficit / s_xx order, per configuration.
+    std::vector<std::string> pairs;
+    for (const auto& mem : members)
+      if (mem.klass == FamilyClass::impact) {
+        const std::string p = mem.left + " → " + mem.right;
+        if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
+      }
+    for (std::size_t c = 0; c < cfgs.size(); ++c) {
+      md << "### Impacts, " << cfgs[c].label << "\n\nEach cell: worst plateau error / yield deficit / fitted s_xx order"
+            " (— : the member was left out: a constant state narrower than the family's minimum).\n\n| pair |";
+      for (const auto& sp : fam.impact_speeds) md << " " << sp << " |";
+      md << "\n|---|";
+      for (std::size_t k = 0; k < fam.impact_speeds.size(); ++k) md << "---|";
+      md << "\n";
+      for (const auto& p : pairs) {
+        md << "| " << p << " |";
+        for (const auto& sp : fam.impact_speeds) {
+          const auto it = std::find_if(members.begin(), members.end(), [&](const FamilyMember& mem) {
+            return mem.klass == FamilyClass::impact && mem.left + " → " + mem.right == p && mem.speed == sp;
+          });
+          if (it == members.end()) {
+            md << " — |";
+            continue;
+          }
+          const MemberCheck& x = checks[c][static_cast<std::size_t>(it - members.begin())];
+          if (!x.study) {
+            md << " failed |";
+            continue;
+          }
+          const bool ok = x.passed();
+          md << " " << (ok ? "" : "**") << sci(x.worst_plateau, 1) << " / " << sci(x.worst_yield_deficit, 1) << " / "
+             << fix(x.order_s_xx) << (ok ? "" : "**") << " |";
+        }
+        md << "\n";
+      }
+      md << "\n";
+    }
+    md << "### Every member, " << cfgs[0].label << "\n\n" << family_markdown(checks[0]) << "\n";
+    md << "### Every member, " << cfgs[1].label << "\n\n" << family_markdown(checks[1]) << "\n";
+    io::OrderedJson j{{"family", fam.name}, {"seed", fam.seed}};
+    for (std::size_t c = 0; c < cfgs.size(); ++c) {
+      io::OrderedJson list = io::OrderedJson::array();
+      for (const auto& x : checks[c]) {
+        io::OrderedJson e = to_json(x);
+        e.erase("study");  // the per-member studies are in the slow test's output, not the report's
+        list.push_back(e);
+      }
+      j[cfgs[c].label] = list;
+    }
+    all.push_back(j);
+  }
+  write(data / "families.json", all.dump(1));
+  return md.str();
+}
+
 }  // namespace
 
 std::vector<std::string> write_reports(const ReportSpec& spec) {
@@ -244,10 +376,11 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     StudyResult result;
   };
   std::vector<AccStudy> acc = {
-      {"primitive, ref N=2000", {acc_file, {"scheme.variables=primitive"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
-      {"characteristic, ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
+      {"primitive, liu weights, ref N=2000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
+      {"characteristic, liu weights (the paper's configuration), ref N=2000", {acc_file, {"scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
       {"characteristic, z4 weights, ref N=2000", {acc_file, {"scheme.weights=z4"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
-      {"primitive, ref N=8000", {acc_file, {"scheme.variables=primitive"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1}, {}},
+      {"primitive, liu weights, ref N=8000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1}, {}},
+      {"characteristic, z-squared weights (the default), ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
   };
 
   // 2. Scheme-level studies on the Riemann scenes (vs exact) and Wilkins (vs its reference golden).
@@ -302,9 +435,11 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
        << "Scene `accuracy.json` (paper 5.1): smooth periodic copper, t = 1e-4 s. Errors in the paper's normalisation"
           " (NOTES section 2 item 9): ρ errors / ρ0, s_xx errors / max|s_xx,ref|, L1 = mean over cells, L∞ = max."
           " The reference is the same scheme on a fine mesh, projected in the mass coordinate. Primitive-variable"
-          " WENO3 (liu weights) is the configuration that reproduces the paper's table (NOTES item 9); the scene's"
-          " default, characteristic variables (paper 4.1.1), is shown too, and with ep1d's four-point weights"
-          " (`scheme.weights=z4`, the variant that meets the shock scenes' order band: mhllcep-vs-hllce.md).\n\n";
+          " WENO3 (liu weights) is the configuration that reproduces the paper's table (NOTES item 9); the paper's own"
+          " configuration, characteristic variables (paper 4.1.1) with the liu weights, is shown too, with ep1d's"
+          " four-point weights (`scheme.weights=z4`: third order here, but ringing behind strong plastic shocks:"
+          " families.md), and with the default weights (`z-squared`: converged plateaus on every impact, SECOND order"
+          " on this smooth problem, with errors about 100 times z4's at N = 400 — the price of the families).\n\n";
     const double paper_l1[2][4] = {{7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7}, {8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6}};
     const double paper_linf[2][4] = {{3.34e-4, 3.47e-5, 6.85e-6, 1.33e-6}, {3.55e-3, 3.68e-4, 7.27e-5, 1.42e-5}};
     const Field fields[2] = {Field::rho, Field::s_xx};
@@ -520,6 +655,11 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   write(data / "performance.json", to_json(bench).dump(1));
   write(out / "performance.md", performance_report(bench, (data / "callgrind.json").string()));
 
+  // ---- families.md (harness/families.hpp: every family in verification/families) ----
+  progress("scene families (families.md)");
+  const std::string families_md = families_report(spec, stamp, data);
+  write(out / "families.md", families_md);
+
   // ---- index.md ----
   std::ostringstream index;
   index << "# ep1d verification report\n\n" << stamp
@@ -529,7 +669,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
            " level (every scene: L1 against N, profiles, the interface σ jump) |\n"
         << "| [work-precision.md](work-precision.md) | L1 error against time, efficiency tables |\n"
         << "| [stability.md](stability.md) | the hard scenes: outcome, min ρ, overshoot, error vs exact, conservation |\n"
-        << "| [performance.md](performance.md) | ns per call and per cell-step, callgrind instructions, the authors' anchor |\n\n"
+        << "| [performance.md](performance.md) | ns per call and per cell-step, callgrind instructions, the authors' anchor |\n"
+        << "| [families.md](families.md) | the scene families: plateau errors, yield deficits and orders over material pair x"
+           " impact speed for the default, the paper's configuration and HLLCE |\n\n"
         << "## Headline figures\n\n";
   for (const auto& h : headline) index << "- " << h << "\n";
   index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";

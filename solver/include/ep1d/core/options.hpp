@@ -1,9 +1,14 @@
 // ep1d/core/options.hpp — every numerical choice of ep1d, in one struct.
 //
-// Each field is a named choice (registry.hpp) or a number. The defaults are the paper's scheme
-// (section 4: MHLLCEP with its wave speeds (3.37), characteristic WENO3 with the Liu et al. 2018
-// indicators, TVD-RK3 (4.19)-(4.21), CFL 0.5) and live here only. Every output and golden records
-// the resolved struct (io/options_json.hpp).
+// Each field is a named choice (registry.hpp) or a number. The defaults live here only, and are the
+// paper's scheme (section 4: MHLLCEP with its wave speeds (3.37), characteristic WENO3, TVD-RK3
+// (4.19)-(4.21), CFL 0.5) with one exception, the WENO3 weights: the paper's Liu et al. 2018
+// indicators (`liu`, absolute eps = 1e-6) leave the characteristic acoustic amplitudes (~1e-3) nearly
+// linear, and the scheme converges to wrong elastic precursors; the four-point z4 weights fix those
+// but ring behind strong plastic shocks and unload the plastic zone inside the yield surface. The
+// default `z-squared` converges on the scene families (verification/families) and is second order on
+// smooth data; kPaperOptions is the paper's configuration, reproduced as printed. Every output and
+// golden records the resolved struct (io/options_json.hpp).
 #pragma once
 
 #include <array>
@@ -87,7 +92,7 @@ struct Options {
   RiemannSolverKind riemann = RiemannSolverKind::mhllcep;
   WaveSpeeds wave_speeds = WaveSpeeds::paper;
   Reconstruction reconstruction = Reconstruction::weno3;
-  WenoWeights weights = WenoWeights::liu;
+  WenoWeights weights = WenoWeights::z_squared;
   ReconVariables variables = ReconVariables::characteristic;
   TimeIntegrator time = TimeIntegrator::ssprk3;
   StressUpdate stress_update = StressUpdate::rate;
@@ -95,5 +100,13 @@ struct Options {
 
   friend constexpr bool operator==(const Options&, const Options&) = default;
 };
+
+/// The paper's configuration (section 4), as printed: the defaults with the `liu` weights. The
+/// reports and the families show it beside the default; `--set scheme.weights=liu` selects it.
+inline constexpr Options kPaperOptions = [] {
+  Options o;
+  o.weights = WenoWeights::liu;
+  return o;
+}();
 
 }  // namespace ep1d

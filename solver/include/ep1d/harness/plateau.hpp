@@ -76,10 +76,10 @@ struct PlateauError {
 struct PlateauStudy {
   PlateauRegion region;
   std::vector<PlateauError> levels;
-  /// The finest level's worst error is below the coarsest measured level's, and no measured level
-  /// is more than `slack` times its predecessor (an error at round-off, <= kPlateauRoundOff, counts
-  /// as converged).
-  [[nodiscard]] bool falling(double slack = 1.0) const;
+  /// The worst error falls with N at the fine end: the finest measured level is below the one before
+  /// it and below the coarsest measured level (an error at round-off, <= kPlateauRoundOff, counts as
+  /// converged; at least two measured levels are needed).
+  [[nodiscard]] bool falling() const;
 };
 /// Relative plateau errors at or below this count as converged: four orders below the criterion
 /// (1e-4), and above the floor the runs reach in undisturbed states (1e-9 of the velocity scale: the
