@@ -276,6 +276,79 @@ TEST(Weno3Z4, FourFieldIncrementsMatchTheScalarReference) {
   }
 }
 
+// ---- z-squared: the WENO3-Z indicator with z4's floor, power 2 (reconstruction.hpp, weno3_zsq) ---
+
+TEST(Weno3ZSquared, ScaleInvariantAndExactOnLinearAndUniformData) {
+  const double stencils[][4] = {{1.0, 1.3, 1.5, 1.6}, {0.9, 1.0, 1.0, 0.9}, {0.0, 0.0, 1.0, 1.0}, {0.0, 1.0, 1.0, 1.0}};
+  for (const auto& st : stencils) {
+    const double ref = weno3_zsq(st[0], st[1], st[2], st[3]);
+    for (double k : {1e-12, 1e-3, 1e6, 1e12})  // as for z4: 16 eps of the data
+      EXPECT_NEAR(weno3_zsq(k * st[0], k * st[1], k * st[2], k * st[3]), k * ref, 16 * test::kEps * k * 1.6) << "k = " << k;
+  }
+  for (double b : {-3.0, 0.0, 1e-3, 7.0})  // linear data: tau = 0, the linear blend, exact
+    EXPECT_NEAR(weno3_zsq(2.0 - b, 2.0, 2.0 + b, 2.0 + 2 * b), 2.0 + 0.5 * b, 8 * test::kEps * (2.0 + std::abs(b)));
+  EXPECT_EQ(weno3_zsq(2.5, 2.5, 2.5, 2.5), 2.5);
+  EXPECT_EQ(weno3_zsq(0.0, 0.0, 0.0, 0.0), 0.0);
+}
+
+TEST(Weno3ZSquared, StepsAndSmearedShocksOfEveryAmplitudeAreLimited) {
+  // Steps as for z4, plus the cells of a shock smeared over three cells (0, 0.1, 0.9, 1 of the
+  // jump), where z4's third difference is small in the middle cell and its weights lean towards the
+  // linear ones. Measured: a step's face value is at most 4.95e-5 of the jump outside [min, max] of
+  // the two cells it lies between, at every amplitude (the crossing candidate's weight ~(kappa/4)^2,
+  // as z4; bound 1e-4), and inside the smeared shock never outside them (measured 0; bound 5e-3).
+  for (double jump : {1e-4, 1e-3, 1.0, 1e4}) {
+    const double cases[][4] = {{0, 0, jump, jump}, {0, jump, jump, jump}, {0, 0, 0, jump}, {0, 0, jump, 0}};
+    for (const auto& c : cases) {
+      const double v = weno3_zsq(c[0], c[1], c[2], c[3]);
+      const double lo = std::min(c[1], c[2]), hi = std::max(c[1], c[2]);
+      EXPECT_LE(v, hi + 1e-4 * jump) << "jump " << jump;
+      EXPECT_GE(v, lo - 1e-4 * jump) << "jump " << jump;
+    }
+    const double smeared[] = {0.0, 0.0, 0.1 * jump, 0.9 * jump, jump, jump};
+    for (int i = 1; i + 2 < 6; ++i) {
+      const double v = weno3_zsq(smeared[i - 1], smeared[i], smeared[i + 1], smeared[i + 2]);
+      EXPECT_LE(v, std::max(smeared[i], smeared[i + 1]) + 5e-3 * jump) << "jump " << jump << " cell " << i;
+      EXPECT_GE(v, std::min(smeared[i], smeared[i + 1]) - 5e-3 * jump) << "jump " << jump << " cell " << i;
+    }
+  }
+}
+
+TEST(Weno3ZSquared, SecondOrderAtAFaceCentredExtremumAsDeclared) {
+  // What `ep1d list` says of z-squared: at an extremum on a face tau / beta is O(1) and the face
+  // value is second order there (measured max-norm orders 2.00 for n = 64 ... 512), where z4 is
+  // third (Weno3Z4.ThirdOrderInTheMaxNormAlsoAtCriticalPoints). Asserted: below 2.5, so a change
+  // that makes z-squared third order here is seen (and `ep1d list` must then be updated).
+  const auto err = [](int n) {
+    double e = 0.0;
+    const auto u = [&](int i) { return sine_average(((i % n) + n) % n, n, 1.0, 0.0); };
+    for (int i = 0; i < n; ++i)
+      e = std::max(e, std::abs(weno3_zsq(u(i - 1), u(i), u(i + 1), u(i + 2)) - std::sin(2 * std::numbers::pi * (i + 1.0) / n)));
+    return e;
+  };
+  EXPECT_LT(std::log2(err(256) / err(512)), 2.5);
+  EXPECT_GT(std::log2(err(256) / err(512)), 1.8);
+}
+
+TEST(Weno3ZSquared, FourFieldIncrementsMatchTheScalarReference) {
+  std::mt19937_64 rng(978);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = std::pow(10.0, 17.0 * (0.5 * uni(rng) + 0.5) - 8.0);
+    Arr4 u[5];
+    for (int f = 0; f < 4; ++f)
+      for (int j = 0; j < 5; ++j) u[j][f] = (k % 3 == 0 && j == 1) ? u[0][f] : scale * uni(rng);
+    const Arr4 noise = Arr4::Constant(z4_noise_floor(scale));
+    const FacePair d = weno3_zsq_increments(u[1] - u[0], u[2] - u[1], u[3] - u[2], u[4] - u[3], noise);
+    for (int f = 0; f < 4; ++f) {
+      double mag = 0.0;
+      for (const auto& v : u) mag = std::max(mag, std::abs(v[f]));
+      ASSERT_NEAR(u[2][f] + d.plus[f], weno3_zsq(u[1][f], u[2][f], u[3][f], u[4][f], noise[f]), 16 * test::kEps * mag) << "plus, k=" << k;
+      ASSERT_NEAR(u[2][f] + d.minus[f], weno3_zsq(u[3][f], u[2][f], u[1][f], u[0][f], noise[f]), 16 * test::kEps * mag) << "minus, k=" << k;
+    }
+  }
+}
+
 // ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------
 
 template <LinearEos E>
