@@ -210,21 +210,6 @@ TEST(Weno3Z4, ThirdOrderInTheMaxNormAlsoAtCriticalPoints) {
   EXPECT_LT(std::log2(rel_err(256) / rel_err(512)), 2.2);
 }
 
-TEST(Weno3Z4, ScaleInvariantAndExactOnLinearAndUniformData) {
-  const double stencils[][4] = {{1.0, 1.3, 1.5, 1.6}, {0.9, 1.0, 1.0, 0.9}, {0.0, 0.0, 1.0, 1.0}, {0.0, 1.0, 1.0, 1.0}};
-  for (const auto& st : stencils) {
-    const double ref = weno3_z4(st[0], st[1], st[2], st[3]);
-    for (double k : {1e-12, 1e-3, 1e6, 1e12}) {
-      // k times the data gives k times the face value up to rounding (bound 16 eps of the data).
-      EXPECT_NEAR(weno3_z4(k * st[0], k * st[1], k * st[2], k * st[3]), k * ref, 16 * test::kEps * k * 1.6) << "k = " << k;
-    }
-  }
-  for (double b : {-3.0, 0.0, 1e-3, 7.0})  // linear data: both candidates exact, so is the blend
-    EXPECT_NEAR(weno3_z4(2.0 - b, 2.0, 2.0 + b, 2.0 + 2 * b), 2.0 + 0.5 * b, 8 * test::kEps * (2.0 + std::abs(b)));
-  EXPECT_EQ(weno3_z4(2.5, 2.5, 2.5, 2.5), 2.5);
-  EXPECT_EQ(weno3_z4(0.0, 0.0, 0.0, 0.0), 0.0);
-}
-
 TEST(Weno3Z4, StepsOfEveryAmplitudeAreLimited) {
   // A step in any of the four positions of the stencil, amplitudes 1e-4 (a weak elastic precursor's
   // characteristic amplitude, which liu leaves 16 % overshooting) to 1e4: the face value stays within
@@ -255,10 +240,11 @@ TEST(Weno3Z4, RoundOffLevelDifferencesSeeTheIdealWeights) {
   EXPECT_GT(std::abs(weno3_z4(um, u0, up, upp) - linear), 0.1 * n);
 }
 
-TEST(Weno3Z4, FourFieldIncrementsMatchTheScalarReference) {
-  // weno3_z4_increments (the sweeps' form: both faces, four fields) against weno3_z4 on random
-  // stencils, smooth to step-like, magnitudes 1e-8 .. 1e9; round-off bound as for the other weights.
-  std::mt19937_64 rng(977);
+/// A four-point weight's both-face, four-field form against its scalar reference on random stencils,
+/// smooth to step-like, magnitudes 1e-8 .. 1e9; round-off bound 16 eps of the stencil's magnitude.
+template <class Scalar, class Increments>
+void four_field_matches_scalar(Scalar scalar, Increments increments, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   for (int k = 0; k < 20000; ++k) {
     const double scale = std::pow(10.0, 17.0 * (0.5 * uni(rng) + 0.5) - 8.0);
@@ -266,29 +252,48 @@ TEST(Weno3Z4, FourFieldIncrementsMatchTheScalarReference) {
     for (int f = 0; f < 4; ++f)
       for (int j = 0; j < 5; ++j) u[j][f] = (k % 3 == 0 && j == 1) ? u[0][f] : scale * uni(rng);
     const Arr4 noise = Arr4::Constant(z4_noise_floor(scale));
-    const FacePair d = weno3_z4_increments(u[1] - u[0], u[2] - u[1], u[3] - u[2], u[4] - u[3], noise);
+    const FacePair d = increments(u[1] - u[0], u[2] - u[1], u[3] - u[2], u[4] - u[3], noise);
     for (int f = 0; f < 4; ++f) {
       double mag = 0.0;
       for (const auto& v : u) mag = std::max(mag, std::abs(v[f]));
-      ASSERT_NEAR(u[2][f] + d.plus[f], weno3_z4(u[1][f], u[2][f], u[3][f], u[4][f], noise[f]), 16 * test::kEps * mag) << "plus, k=" << k;
-      ASSERT_NEAR(u[2][f] + d.minus[f], weno3_z4(u[3][f], u[2][f], u[1][f], u[0][f], noise[f]), 16 * test::kEps * mag) << "minus, k=" << k;
+      ASSERT_NEAR(u[2][f] + d.plus[f], scalar(u[1][f], u[2][f], u[3][f], u[4][f], noise[f]), 16 * test::kEps * mag) << "plus, k=" << k;
+      ASSERT_NEAR(u[2][f] + d.minus[f], scalar(u[3][f], u[2][f], u[1][f], u[0][f], noise[f]), 16 * test::kEps * mag) << "minus, k=" << k;
     }
   }
+}
+
+/// Scale invariance (k times the data: k times the face value, to 16 eps of the data), exactness
+/// on linear and uniform data.
+template <class Scalar>
+void scale_invariant_and_exact_on_linear_data(Scalar w) {
+  const double stencils[][4] = {{1.0, 1.3, 1.5, 1.6}, {0.9, 1.0, 1.0, 0.9}, {0.0, 0.0, 1.0, 1.0}, {0.0, 1.0, 1.0, 1.0}};
+  for (const auto& st : stencils) {
+    const double ref = w(st[0], st[1], st[2], st[3], 0.0);
+    for (double k : {1e-12, 1e-3, 1e6, 1e12})
+      EXPECT_NEAR(w(k * st[0], k * st[1], k * st[2], k * st[3], 0.0), k * ref, 16 * test::kEps * k * 1.6) << "k = " << k;
+  }
+  for (double b : {-3.0, 0.0, 1e-3, 7.0})  // linear data: both candidates exact, so is the blend
+    EXPECT_NEAR(w(2.0 - b, 2.0, 2.0 + b, 2.0 + 2 * b, 0.0), 2.0 + 0.5 * b, 8 * test::kEps * (2.0 + std::abs(b)));
+  EXPECT_EQ(w(2.5, 2.5, 2.5, 2.5, 0.0), 2.5);
+  EXPECT_EQ(w(0.0, 0.0, 0.0, 0.0, 0.0), 0.0);
+}
+
+TEST(Weno3Z4, ScaleInvariantAndExactOnLinearAndUniformData) {
+  scale_invariant_and_exact_on_linear_data([](double a, double b, double c, double d, double n) { return weno3_z4(a, b, c, d, n); });
+}
+
+TEST(Weno3Z4, FourFieldIncrementsMatchTheScalarReference) {
+  four_field_matches_scalar([](double a, double b, double c, double d, double n) { return weno3_z4(a, b, c, d, n); },
+                            [](const Arr4& a, const Arr4& b, const Arr4& c, const Arr4& d, const Arr4& n) {
+                              return weno3_z4_increments(a, b, c, d, n);
+                            },
+                            977);
 }
 
 // ---- z-squared: the WENO3-Z indicator with z4's floor, power 2 (reconstruction.hpp, weno3_zsq) ---
 
 TEST(Weno3ZSquared, ScaleInvariantAndExactOnLinearAndUniformData) {
-  const double stencils[][4] = {{1.0, 1.3, 1.5, 1.6}, {0.9, 1.0, 1.0, 0.9}, {0.0, 0.0, 1.0, 1.0}, {0.0, 1.0, 1.0, 1.0}};
-  for (const auto& st : stencils) {
-    const double ref = weno3_zsq(st[0], st[1], st[2], st[3]);
-    for (double k : {1e-12, 1e-3, 1e6, 1e12})  // as for z4: 16 eps of the data
-      EXPECT_NEAR(weno3_zsq(k * st[0], k * st[1], k * st[2], k * st[3]), k * ref, 16 * test::kEps * k * 1.6) << "k = " << k;
-  }
-  for (double b : {-3.0, 0.0, 1e-3, 7.0})  // linear data: tau = 0, the linear blend, exact
-    EXPECT_NEAR(weno3_zsq(2.0 - b, 2.0, 2.0 + b, 2.0 + 2 * b), 2.0 + 0.5 * b, 8 * test::kEps * (2.0 + std::abs(b)));
-  EXPECT_EQ(weno3_zsq(2.5, 2.5, 2.5, 2.5), 2.5);
-  EXPECT_EQ(weno3_zsq(0.0, 0.0, 0.0, 0.0), 0.0);
+  scale_invariant_and_exact_on_linear_data([](double a, double b, double c, double d, double n) { return weno3_zsq(a, b, c, d, n); });
 }
 
 TEST(Weno3ZSquared, StepsAndSmearedShocksOfEveryAmplitudeAreLimited) {
@@ -331,22 +336,11 @@ TEST(Weno3ZSquared, SecondOrderAtAFaceCentredExtremumAsDeclared) {
 }
 
 TEST(Weno3ZSquared, FourFieldIncrementsMatchTheScalarReference) {
-  std::mt19937_64 rng(978);
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
-  for (int k = 0; k < 20000; ++k) {
-    const double scale = std::pow(10.0, 17.0 * (0.5 * uni(rng) + 0.5) - 8.0);
-    Arr4 u[5];
-    for (int f = 0; f < 4; ++f)
-      for (int j = 0; j < 5; ++j) u[j][f] = (k % 3 == 0 && j == 1) ? u[0][f] : scale * uni(rng);
-    const Arr4 noise = Arr4::Constant(z4_noise_floor(scale));
-    const FacePair d = weno3_zsq_increments(u[1] - u[0], u[2] - u[1], u[3] - u[2], u[4] - u[3], noise);
-    for (int f = 0; f < 4; ++f) {
-      double mag = 0.0;
-      for (const auto& v : u) mag = std::max(mag, std::abs(v[f]));
-      ASSERT_NEAR(u[2][f] + d.plus[f], weno3_zsq(u[1][f], u[2][f], u[3][f], u[4][f], noise[f]), 16 * test::kEps * mag) << "plus, k=" << k;
-      ASSERT_NEAR(u[2][f] + d.minus[f], weno3_zsq(u[3][f], u[2][f], u[1][f], u[0][f], noise[f]), 16 * test::kEps * mag) << "minus, k=" << k;
-    }
-  }
+  four_field_matches_scalar([](double a, double b, double c, double d, double n) { return weno3_zsq(a, b, c, d, n); },
+                            [](const Arr4& a, const Arr4& b, const Arr4& c, const Arr4& d, const Arr4& n) {
+                              return weno3_zsq_increments(a, b, c, d, n);
+                            },
+                            978);
 }
 
 // ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------
