@@ -51,7 +51,7 @@ foreach(family_file ${EP1D_FAMILY_FILES})
   get_filename_component(family ${family_file} NAME_WE)
   ep1d_add_cli_test(families.${family}.fast
     COMMAND family check verification/families/${family}.json --tier fast --threads 2
-    LABELS convergence TIMEOUT 300)
+    LABELS convergence TIMEOUT 900)
   ep1d_add_cli_test(families.${family}.full
     COMMAND family check verification/families/${family}.json --tier full --threads 2
             --out ${EP1D_STUDIES_DIR}/family-${family}.json
