@@ -106,7 +106,7 @@ def main(argv):
     files = sorted((root / "data").glob("*.json"))
     for f in files:
         data = json.loads(f.read_text())
-        kind = data.get("kind")
+        kind = data.get("kind") if isinstance(data, dict) else None
         if kind is None:
             continue  # a table's data (performance.json, callgrind.json): no figure
         if kind not in KINDS:

@@ -351,7 +351,7 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     }
     all.push_back(j);
   }
-  write(data / "families.json", all.dump(1));
+  write(data / "families.json", io::OrderedJson{{"families", all}}.dump(1));  // a table's data: no "kind", no figure
   return md.str();
 }
 
