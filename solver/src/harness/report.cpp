@@ -282,12 +282,13 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
        << fam.description << "\n\nCriteria at the finest N: plateau errors ≤ " << sci(full.criteria.plateau_max)
        << " and falling with N, yield deficit ≤ " << sci(full.criteria.yield_deficit_max) << ", L1 orders u ≥ "
        << fix(full.criteria.order_u) << ", σ ≥ " << fix(full.criteria.order_sigma) << ", s_xx ≥ " << fix(full.criteria.order_s_xx)
-       << ".\n\n| configuration | ladder | members passing | plateau ≤ criterion | yield ≤ criterion | orders met |\n"
-          "|---|---|---:|---:|---:|---:|\n";
+       << ".\n\n| configuration | ladder | members meeting every criterion | passing with the recorded shortfalls |"
+          " plateau ≤ criterion | yield ≤ criterion | orders met |\n|---|---|---:|---:|---:|---:|---:|\n";
     for (std::size_t c = 0; c < cfgs.size(); ++c) {
-      std::size_t pass = 0, plateau = 0, yield = 0, orders = 0;
+      std::size_t meet = 0, pass = 0, plateau = 0, yield = 0, orders = 0;
       for (const auto& x : checks[c]) {
         if (!x.study) continue;
+        meet += x.misses.empty();
         pass += x.passed();
         plateau += x.worst_plateau <= full.criteria.plateau_max;
         yield += x.worst_yield_deficit <= full.criteria.yield_deficit_max;
@@ -295,11 +296,14 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
                   x.order_s_xx >= full.criteria.order_s_xx;
       }
       const auto& ladder = cfgs[c].full ? full.cells : short_ladder;
-      md << "| " << cfgs[c].label << " | " << ladder.front() << "–" << ladder.back() << " | " << pass << " / " << members.size()
+      md << "| " << cfgs[c].label << " | " << ladder.front() << "–" << ladder.back() << " | " << meet << " / " << members.size()
+         << " | " << (cfgs[c].sets.empty() ? std::to_string(pass) + " / " + std::to_string(members.size()) : std::string("—"))
          << " | " << plateau << " | " << yield << " | " << orders << " |\n";
     }
-    md << "\n(Only the default's figures are at the finest N; the others stop one level short, where plateau errors are"
-          " larger, so their pass counts against the finest-N criteria are lower bounds of what they would reach.)\n\n";
+    md << "\nThe shortfalls (the family file's `shortfalls`: measured, with their reasons) are the default scheme's; the"
+          " other configurations are held to the criteria alone. Only the default's figures are at the finest N; the"
+          " others stop one level short, where plateau errors are larger, so their counts against the finest-N criteria"
+          " are lower bounds of what they would reach.\n\n";
     // Maps: impact pairs x speeds, worst plateau error / yield deficit / s_xx order, per configuration.
     std::vector<std::string> pairs;
     for (const auto& mem : members)
