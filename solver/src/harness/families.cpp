@@ -292,8 +292,9 @@ const FamilyTier& FamilySpec::tier(const std::string& n) const {
 }
 
 FamilySpec load_family(const std::string& file) {
+  const io::Json doc = io::read_json_file(file);  // its errors name the file already
   try {
-    return parse_family(io::read_json_file(file), "");
+    return parse_family(doc, "");
   } catch (const InputError& e) {
     throw e.in_file(file);
   }
