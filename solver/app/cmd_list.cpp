@@ -39,6 +39,7 @@ int cmd_list(std::span<const std::string> argv) {
     o["reconstructions"] = table_json<Reconstruction>();
     o["weights"] = table_json<WenoWeights>();
     o["variables"] = table_json<ReconVariables>();
+    o["meshes"] = table_json<WenoMesh>();
     o["time"] = table_json<TimeIntegrator>();
     o["stress_updates"] = table_json<StressUpdate>();
     o["materials"] = io::OrderedJson::array();
@@ -52,6 +53,7 @@ int cmd_list(std::span<const std::string> argv) {
   print_table<Reconstruction>(std::cout, "reconstructions (scheme.reconstruction)");
   print_table<WenoWeights>(std::cout, "WENO weights (scheme.weights)");
   print_table<ReconVariables>(std::cout, "reconstruction variables (scheme.variables)");
+  print_table<WenoMesh>(std::cout, "WENO mesh coefficients (scheme.mesh)");
   print_table<TimeIntegrator>(std::cout, "time integrators (scheme.time)");
   print_table<StressUpdate>(std::cout, "stress updates (scheme.stress_update)");
   std::cout << "materials (built in):\n";

@@ -208,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(
 // plastic shock emits a weaker precursor. Reconstructing s_xx component-wise (characteristic-s)
 // removes it; so do WENO-Z weights (which fail Table 5.1 in characteristic variables, L1 order
 // 2.26). Neither the plastic-system eigenvectors for yielded cells (tried: mu -> 0 in the projection
-// of a cell at the yield surface; deficit 5.1e5 Pa) nor the exact-log stress update (4.77e5 Pa) do.
+// of a cell at the yield surface; deficit 5.1e5 Pa) nor a logarithmic stress update (4.77e5 Pa) do.
 struct PlateauError {
   double s = 0.0, u = 0.0;  ///< max |q - q_exact| over the middle half of the plateau
 };

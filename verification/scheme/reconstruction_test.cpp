@@ -285,7 +285,7 @@ TEST(Weno3Z4, ScaleInvariantAndExactOnLinearAndUniformData) {
 TEST(Weno3Z4, FourFieldIncrementsMatchTheScalarReference) {
   four_field_matches_scalar([](double a, double b, double c, double d, double n) { return weno3_z4(a, b, c, d, n); },
                             [](const Arr4& a, const Arr4& b, const Arr4& c, const Arr4& d, const Arr4& n) {
-                              return weno3_z4_increments(a, b, c, d, n);
+                              return four_point_increments<WenoWeights::z4>(a, b, c, d, n);
                             },
                             977);
 }
@@ -338,9 +338,119 @@ TEST(Weno3ZSquared, SecondOrderAtAFaceCentredExtremumAsDeclared) {
 TEST(Weno3ZSquared, FourFieldIncrementsMatchTheScalarReference) {
   four_field_matches_scalar([](double a, double b, double c, double d, double n) { return weno3_zsq(a, b, c, d, n); },
                             [](const Arr4& a, const Arr4& b, const Arr4& c, const Arr4& d, const Arr4& n) {
-                              return weno3_zsq_increments(a, b, c, d, n);
+                              return four_point_increments<WenoWeights::z_squared>(a, b, c, d, n);
                             },
                             978);
+}
+
+// ---- WENO3 on a non-uniform mesh (StencilGeometry; CONVENTIONS.md, "WENO3 on the Lagrangian mesh")
+
+TEST(Weno3Mesh, IdealWeightsAreExactForQuadraticsOnAnyMesh) {
+  // With the nonlinear factors at 1 (the ideal weights), the combination of the two linear
+  // candidates is the face value of the quadratic with the three cells' averages: exact for every
+  // quadratic on every mesh whose neighbour ratios are within kMaxWidthRatio (wider ones are
+  // clipped: the next test). Random widths h0 in [0.2, 5], neighbours within the ratio, and random
+  // coefficients; the bound is round-off of the data's magnitude (64 eps).
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> width(0.2, 5.0), ratio(1.0 / kMaxWidthRatio, kMaxWidthRatio), coef(-2.0, 2.0);
+  const WeightFactors ideal{Arr4::Ones(), Arr4::Ones(), Arr4::Ones(), Arr4::Ones()};
+  for (int k = 0; k < 200; ++k) {
+    const double h0 = width(rng), hm = h0 * ratio(rng), hp = h0 * ratio(rng);
+    const double a = coef(rng), b = coef(rng), c = coef(rng);
+    // u(x) = a + b x + c x^2; cells [-hm - h0/2, -h0/2], [-h0/2, h0/2], [h0/2, h0/2 + hp]
+    const auto prim = [&](double x) { return a * x + b * x * x / 2 + c * x * x * x / 3; };
+    const auto avg = [&](double x0, double x1) { return (prim(x1) - prim(x0)) / (x1 - x0); };
+    const double um = avg(-hm - h0 / 2, -h0 / 2), u0 = avg(-h0 / 2, h0 / 2), up = avg(h0 / 2, h0 / 2 + hp);
+    const auto exact = [&](double x) { return a + b * x + c * x * x; };
+    const StencilGeometry g = uniform_geometry(stencil_widths(hm, h0, hp));
+    const FacePair f = combine(ideal, Arr4::Constant(u0 - um), Arr4::Constant(up - u0), g);
+    const double scale = std::abs(a) + std::abs(b) * 5 + std::abs(c) * 25;
+    EXPECT_NEAR(u0 + f.plus[0], exact(h0 / 2), 64 * test::kEps * scale) << "k = " << k;
+    EXPECT_NEAR(u0 + f.minus[0], exact(-h0 / 2), 64 * test::kEps * scale) << "k = " << k;
+  }
+}
+
+TEST(Weno3Mesh, WidthRatiosBeyondTheLimitAreClipped) {
+  // A contact or shock compresses the cells by its density ratio: the neighbours' widths are then
+  // taken at kMaxWidthRatio times the cell's, whatever the jump.
+  const StencilWidths clipped = stencil_widths(100.0, 1.0, 1e-3);
+  const StencilWidths limit = stencil_widths(kMaxWidthRatio, 1.0, 1.0 / kMaxWidthRatio);
+  EXPECT_EQ(clipped.l, limit.l);
+  EXPECT_EQ(clipped.r, limit.r);
+  EXPECT_EQ(clipped.dp0, limit.dp0);
+  EXPECT_EQ(clipped.dm0, limit.dm0);
+  const StencilWidths inside = stencil_widths(1.1, 1.0, 0.9);
+  EXPECT_DOUBLE_EQ(inside.l, 1.0 / 2.1);
+  EXPECT_DOUBLE_EQ(inside.r, 1.0 / 1.9);
+  EXPECT_DOUBLE_EQ(inside.dp0, 0.9 / 3.0);
+  EXPECT_DOUBLE_EQ(inside.dm0, 1.1 / 3.0);
+}
+
+TEST(Weno3Mesh, EqualWidthsGiveTheUniformCombination) {
+  // stencil_widths(h, h, h) is l = r = 1/2, d0 = 1/3: combine() then agrees with the uniform
+  // mesh's cross-multiplied form to round-off (16 eps of the differences), for every weight family.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const StencilGeometry g = uniform_geometry(stencil_widths(0.3, 0.3, 0.3));
+  for (int k = 0; k < 100; ++k) {
+    Arr4 qm, q0, q1, qp;
+    for (int f = 0; f < 4; ++f) qm[f] = uni(rng), q0[f] = uni(rng), q1[f] = uni(rng), qp[f] = uni(rng);
+    const Arr4 noise = Arr4::Zero();
+    const auto check = [&](const FacePair& u, const FacePair& n, const char* what) {
+      for (int f = 0; f < 4; ++f) {
+        const double mag = std::abs(q0[f]) + std::abs(q1[f]);
+        EXPECT_NEAR(n.plus[f], u.plus[f], 16 * test::kEps * mag) << what;
+        EXPECT_NEAR(n.minus[f], u.minus[f], 16 * test::kEps * mag) << what;
+      }
+    };
+    check(face_increments<WenoWeights::liu, true>(qm, q0, q1, qp, noise, g),
+          face_increments<WenoWeights::liu, false>(qm, q0, q1, qp, noise, g), "liu");
+    check(face_increments<WenoWeights::z, true>(qm, q0, q1, qp, noise, g),
+          face_increments<WenoWeights::z, false>(qm, q0, q1, qp, noise, g), "z");
+    check(face_increments<WenoWeights::z4, true>(qm, q0, q1, qp, noise, g),
+          face_increments<WenoWeights::z4, false>(qm, q0, q1, qp, noise, g), "z4");
+    check(face_increments<WenoWeights::z_squared, true>(qm, q0, q1, qp, noise, g),
+          face_increments<WenoWeights::z_squared, false>(qm, q0, q1, qp, noise, g), "z-squared");
+  }
+}
+
+/// Max face error of WENO3 (z4 weights) from the exact cell averages of sin 2 pi x on the periodic
+/// mesh x_j = X(j / n), X(xi) = xi + (delta / 2 pi) sin 2 pi xi (widths varying by +-delta, as a
+/// Lagrangian mesh follows a density variation of that size), with the uniform-mesh or the
+/// cell-width coefficients.
+double max_face_error_on_stretched_mesh(int n, double delta, bool cell_widths) {
+  const double two_pi = 2 * std::numbers::pi;
+  const auto X = [&](int j) { return double(j) / n + delta / two_pi * std::sin(two_pi * double(j) / n); };
+  const auto node = [&](int j) { return X(((j % n) + n) % n) + std::floor(double(j) / n); };
+  const auto avg = [&](int i) { return (std::cos(two_pi * node(i)) - std::cos(two_pi * node(i + 1))) / (two_pi * (node(i + 1) - node(i))); };
+  const auto h = [&](int i) { return node(i + 1) - node(i); };
+  double e = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Arr4 qm = Arr4::Constant(avg(i - 1) - avg(i - 2)), q0 = Arr4::Constant(avg(i) - avg(i - 1));
+    const Arr4 q1 = Arr4::Constant(avg(i + 1) - avg(i)), qp = Arr4::Constant(avg(i + 2) - avg(i + 1));
+    const StencilGeometry g = uniform_geometry(stencil_widths(h(i - 1), h(i), h(i + 1)));
+    const FacePair f = cell_widths ? face_increments<WenoWeights::z4, false>(qm, q0, q1, qp, Arr4::Zero(), g)
+                                   : face_increments<WenoWeights::z4, true>(qm, q0, q1, qp, Arr4::Zero(), g);
+    e = std::max(e, std::abs(avg(i) + f.plus[0] - std::sin(two_pi * node(i + 1))));
+    e = std::max(e, std::abs(avg(i) + f.minus[0] - std::sin(two_pi * node(i))));
+  }
+  return e;
+}
+
+TEST(Weno3Mesh, UniformCoefficientsAreSecondOrderOnAStretchedMeshAndCellWidthsThird) {
+  // Why the uniform coefficients lose the smooth scene's order, isolated: on a mesh whose widths vary
+  // smoothly by +-10 % (the accuracy scene's density variation), the uniform-mesh coefficients
+  // leave a face error of O(h^2 delta); the cell-width ones are third order. Measured max-norm
+  // orders between n = 256 and 512: uniform 2.0, cell widths 3.0 (z4 weights: at their ideal
+  // weights on smooth data). Bounds 2.3 (uniform: must stay below, the test of the mechanism) and
+  // 2.8 (cell widths).
+  const double u1 = max_face_error_on_stretched_mesh(256, 0.1, false), u2 = max_face_error_on_stretched_mesh(512, 0.1, false);
+  const double c1 = max_face_error_on_stretched_mesh(256, 0.1, true), c2 = max_face_error_on_stretched_mesh(512, 0.1, true);
+  EXPECT_LT(std::log2(u1 / u2), 2.3);
+  EXPECT_GE(std::log2(c1 / c2), 2.8);
+  EXPECT_LT(c2, u2);
+  RecordProperty("uniform_order", std::to_string(std::log2(u1 / u2)));
+  RecordProperty("cell_widths_order", std::to_string(std::log2(c1 / c2)));
 }
 
 // ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------

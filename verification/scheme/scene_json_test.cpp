@@ -70,9 +70,9 @@ TEST(SceneJson, NonContiguousLayersAreRejected) {
 
 TEST(SceneJson, SetOverridesByPath) {
   const scheme::Scene sc = parse_scene(with(with(with(piston(), "scheme.riemann=hllce"), "t_end=1e-6"),
-                                            "scheme.stress_update=exact-log"));
+                                            "scheme.stress_update=rate"));
   EXPECT_EQ(sc.options.riemann, RiemannSolverKind::hllce);
-  EXPECT_EQ(sc.options.stress_update, StressUpdate::exact_log);
+  EXPECT_EQ(sc.options.stress_update, StressUpdate::rate);
   EXPECT_EQ(sc.t_end, 1e-6);
   Json doc = piston();
   EXPECT_THROW(apply_set(doc, "layers[3].cells=5"), InputError);  // no such element

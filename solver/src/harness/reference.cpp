@@ -207,7 +207,7 @@ ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene,
       const double len = take / pc.w.rho;
       acc[static_cast<std::size_t>(Field::u)] += take * pc.w.u;
       acc[static_cast<std::size_t>(Field::p)] += take * pc.w.p;
-      acc[static_cast<std::size_t>(Field::s_xx)] += take * pc.w.s;
+      acc[static_cast<std::size_t>(Field::s_xx)] += len * pc.w.s;  // a volume average (see below)
       acc[static_cast<std::size_t>(Field::sigma)] += take * pc.w.sigma();
       acc_e += take * pc.w.e;
       need -= take;
@@ -224,8 +224,10 @@ ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene,
     c.x.push_back(0.5 * (out.node_x[i] + out.node_x[i + 1]));
     c.dx.push_back(dx);
     c[Field::rho][i] = mesh.mass[i] / dx;
-    for (Field f : {Field::u, Field::p, Field::s_xx, Field::sigma})
-      c[f][i] = acc[static_cast<std::size_t>(f)] / mesh.mass[i];
+    // u, p, sigma and e by mass; s_xx by volume, as the scheme's cell value of s is its volume
+    // average (solver/CONVENTIONS.md, "The deviator as a volume average").
+    for (Field f : {Field::u, Field::p, Field::sigma}) c[f][i] = acc[static_cast<std::size_t>(f)] / mesh.mass[i];
+    c[Field::s_xx][i] = acc[static_cast<std::size_t>(Field::s_xx)] / dx;
     out.e[i] = acc_e / mesh.mass[i];
   }
   return out;
@@ -244,6 +246,7 @@ double parabola_integral(double qm, double q0, double qp, double xi0, double xi1
 }  // namespace
 
 Profile project_in_mass(const Profile& fine, const Profile& coarse) {
+  constexpr auto kSxx = static_cast<std::size_t>(Field::s_xx);
   Profile out;
   out.x = coarse.x;
   out.dx = coarse.dx;
@@ -270,7 +273,7 @@ Profile project_in_mass(const Profile& fine, const Profile& coarse) {
   double coarse_lo = 0.0;
   for (std::size_t i = 0; i < coarse.cells(); ++i) {
     const double coarse_hi = coarse_lo + coarse.mass[i];
-    double w_sum = 0.0, volume = 0.0;
+    double w_sum = 0.0, volume = 0.0, s_vol = 0.0;
     std::array<double, kFields.size()> acc{};
     while (j < nf) {
       const double m = fine.mass[j];
@@ -283,6 +286,8 @@ Profile project_in_mass(const Profile& fine, const Profile& coarse) {
         w_sum += hi - lo;
         volume += m * integral(0, true, j, a, b);
         for (std::size_t f = 0; f < kFields.size(); ++f) acc[f] += m * integral(f, false, j, a, b);
+        // s_xx is a volume average: the fine cell's part weighted by its volume (its mass over its rho)
+        s_vol += m * integral(kSxx, false, j, a, b) / fine[Field::rho][j];
       }
       if (fine_hi > coarse_hi) break;  // this fine cell continues into the next coarse cell
       fine_lo = fine_hi;
@@ -291,6 +296,7 @@ Profile project_in_mass(const Profile& fine, const Profile& coarse) {
     if (!(w_sum > 0.0)) throw InputError("reference", "the fine mesh does not cover coarse cell " + std::to_string(i));
     for (std::size_t f = 0; f < kFields.size(); ++f) out.field[f][i] = acc[f] / w_sum;
     out[Field::rho][i] = w_sum / volume;
+    out[Field::s_xx][i] = s_vol / volume;
     coarse_lo = coarse_hi;
   }
   return out;

@@ -137,6 +137,7 @@ OrderedJson to_json(const Options& o) {
   j["reconstruction"] = name_of(o.reconstruction);
   j["weights"] = name_of(o.weights);
   j["variables"] = name_of(o.variables);
+  j["mesh"] = name_of(o.mesh);
   j["time"] = name_of(o.time);
   j["stress_update"] = name_of(o.stress_update);
   j["cfl"] = o.cfl;

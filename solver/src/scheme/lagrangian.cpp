@@ -23,32 +23,37 @@ namespace {
 
 // ---- The reconstruction, as a type ------------------------------------------------------------
 struct FirstOrderTag {};
-template <WenoWeights W, ReconVariables V>
+template <WenoWeights W, ReconVariables V, WenoMesh M>
 struct WenoTag {
   static constexpr WenoWeights weights = W;
   static constexpr ReconVariables variables = V;
+  static constexpr WenoMesh mesh = M;
 };
 
 template <class F>
 void with_reconstruction(const Options& o, F&& f) {
   if (o.reconstruction == Reconstruction::first_order) return f(FirstOrderTag{});
-  const auto by_weights = [&]<ReconVariables V>() {
+  const auto by_weights = [&]<ReconVariables V, WenoMesh M>() {
     switch (o.weights) {
-      case WenoWeights::js: return f(WenoTag<WenoWeights::js, V>{});
-      case WenoWeights::z: return f(WenoTag<WenoWeights::z, V>{});
-      case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V>{});
-      case WenoWeights::z4: return f(WenoTag<WenoWeights::z4, V>{});
-      case WenoWeights::z_squared: return f(WenoTag<WenoWeights::z_squared, V>{});
+      case WenoWeights::js: return f(WenoTag<WenoWeights::js, V, M>{});
+      case WenoWeights::z: return f(WenoTag<WenoWeights::z, V, M>{});
+      case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V, M>{});
+      case WenoWeights::z4: return f(WenoTag<WenoWeights::z4, V, M>{});
+      case WenoWeights::z_squared: return f(WenoTag<WenoWeights::z_squared, V, M>{});
       case WenoWeights::liu: break;
     }
-    return f(WenoTag<WenoWeights::liu, V>{});
+    return f(WenoTag<WenoWeights::liu, V, M>{});
   };
-  switch (o.variables) {
-    case ReconVariables::primitive: return by_weights.template operator()<ReconVariables::primitive>();
-    case ReconVariables::characteristic_s: return by_weights.template operator()<ReconVariables::characteristic_s>();
-    case ReconVariables::characteristic: break;
-  }
-  return by_weights.template operator()<ReconVariables::characteristic>();
+  const auto by_variables = [&]<WenoMesh M>() {
+    switch (o.variables) {
+      case ReconVariables::primitive: return by_weights.template operator()<ReconVariables::primitive, M>();
+      case ReconVariables::characteristic_s: return by_weights.template operator()<ReconVariables::characteristic_s, M>();
+      case ReconVariables::characteristic: break;
+    }
+    return by_weights.template operator()<ReconVariables::characteristic, M>();
+  };
+  if (o.mesh == WenoMesh::uniform) return by_variables.template operator()<WenoMesh::uniform>();
+  return by_variables.template operator()<WenoMesh::cell_widths>();
 }
 
 }  // namespace
@@ -153,21 +158,74 @@ struct LagrangianScheme::Impl {
     }
   }
 
-  template <LinearEos E, WenoWeights W, ReconVariables V>
+  /// The width and mass that stand for the ghost beside a segment end (layer 1): across a periodic
+  /// wrap into the same material, the real neighbour's; otherwise the own end cell's, which the
+  /// ghost mirrors or copies (boundaries, and the p, rho of an interface ghost (4.17)-(4.18)).
+  struct Extent {
+    double width, mass;
+  };
+  [[nodiscard]] static Extent cell_extent(const LagrangianScheme& S, std::size_t k) noexcept {
+    return {S.mesh_.x[k + 1] - S.mesh_.x[k], S.mesh_.mass[k]};
+  }
+  [[nodiscard]] static Extent ghost_extent(const LagrangianScheme& S, const Segment& seg, bool left) noexcept {
+    const Mesh& mesh = S.mesh_;
+    const std::size_t n = mesh.cells();
+    const std::size_t own = left ? seg.begin : seg.end - 1;
+    const bool at_boundary = left ? seg.begin == 0 : seg.end == n;
+    if (at_boundary && !S.periodic_) return cell_extent(S, own);
+    const std::size_t other = at_boundary ? (left ? n - 1 : 0) : (left ? seg.begin - 1 : seg.end);
+    return cell_extent(S, mesh.material[other] == seg.material ? other : own);
+  }
+
+  /// The extents of cells i-1, i, i+1 along a segment's sweep, ghosts at the ends.
+  struct StencilExtents {
+    Extent m, o, p;
+    StencilExtents(const LagrangianScheme& S, const Segment& seg)
+        : m(ghost_extent(S, seg, true)),
+          o(cell_extent(S, seg.begin)),
+          p(seg.begin + 1 < seg.end ? cell_extent(S, seg.begin + 1) : ghost_extent(S, seg, false)) {}
+    /// Move to cell i + 1.
+    void advance(const LagrangianScheme& S, const Segment& seg, std::size_t i) noexcept {
+      m = o;
+      o = p;
+      p = i + 2 < seg.end ? cell_extent(S, i + 2) : ghost_extent(S, seg, false);
+    }
+    /// Every field on the cell widths (the characteristic fields: Q is per unit volume).
+    [[nodiscard]] StencilGeometry by_width() const noexcept {
+      return uniform_geometry(stencil_widths(m.width, o.width, p.width));
+    }
+    /// rho, p, s on the cell widths, u (a mass average: momentum / mass) on the cell masses.
+    [[nodiscard]] StencilGeometry primitive() const noexcept {
+      const StencilWidths x = stencil_widths(m.width, o.width, p.width);
+      const StencilWidths w = stencil_widths(m.mass, o.mass, p.mass);
+      StencilGeometry g;
+      g.l << x.l, w.l, x.l, x.l;
+      g.r << x.r, w.r, x.r, x.r;
+      g.dp0 << x.dp0, w.dp0, x.dp0, x.dp0;
+      g.dm0 << x.dm0, w.dm0, x.dm0, x.dm0;
+      return g;
+    }
+  };
+
+  template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
   [[gnu::noinline]] EP1D_FLATTEN static void reconstruct(LagrangianScheme& S, const Medium<E>& m, const Segment& seg,
-                                           WenoTag<W, V>) {
+                                           WenoTag<W, V, M>) {
     // No stencil crosses an interface: the neighbours outside the segment are ghosts (4.17)-(4.18).
+    constexpr bool uniform = M == WenoMesh::uniform;
     const State ghost_l = segment_ghost(S, m, seg, true);
     const State ghost_r = segment_ghost(S, m, seg, false);
+    // Step 2 (CONVENTIONS.md, "WENO3 on the Lagrangian mesh"): the candidates and ideal weights of
+    // the stencil's cell widths, unless the paper's uniform-mesh ones are asked for.
+    StencilExtents ext(S, seg);
+    StencilGeometry geo;
     if constexpr (V == ReconVariables::primitive) {
-      // Component-wise WENO3 in (rho, u, p, s), on a sliding three-cell window.
+      // Component-wise WENO3 in (rho, u, p, s), on a sliding window (five cells for the four-point weights).
       const auto v_of = [](const State& w) {
         Arr4 v;
         v << w.rho, w.u, w.p, w.s;
         return v;
       };
       if constexpr (kFourPoint<W>) {
-        // A five-cell window (the weights read u_{i-2} and u_{i+2}).
         const Arr4 g2l = v_of(segment_ghost(S, m, seg, true, 2)), g2r = v_of(segment_ghost(S, m, seg, false, 2));
         const auto at = [&](std::size_t k) {  // k = cell index + 2
           if (k + 1 < seg.begin + 2) return g2l;
@@ -184,24 +242,28 @@ struct LagrangianScheme::Impl {
           const double k = b.rho * b.c * b.c;
           Arr4 noise;
           noise << z4_noise_floor(b.rho), z4_noise_floor(b.c), z4_noise_floor(k), z4_noise_floor(k);
-          const FacePair d = four_point_increments<W>(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise);
+          if constexpr (!uniform) geo = ext.primitive();
+          const FacePair d = face_increments<W, uniform>(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise, geo);
           const Arr4 fm = v0 + d.minus, fp = v0 + d.plus;
           store_faces(S, m, i, State{fm[0], fm[1], fm[2], fm[3]}, State{fp[0], fp[1], fp[2], fp[3]});
           vmm = vm;
           vm = v0;
           v0 = vp;
           vp = vpp;
+          if constexpr (!uniform) ext.advance(S, seg, i);
         }
-        return;
       } else {
         Arr4 vm = v_of(ghost_l), v0 = v_of(cell(S, seg.begin));
         for (std::size_t i = seg.begin; i < seg.end; ++i) {
           const Arr4 vp = v_of(i + 1 == seg.end ? ghost_r : cell(S, i + 1));
-          const FacePair f = weno3_faces<W>(vm, v0, vp);
-          store_faces(S, m, i, State{f.minus[0], f.minus[1], f.minus[2], f.minus[3]},
-                      State{f.plus[0], f.plus[1], f.plus[2], f.plus[3]});
+          const Arr4 q0 = v0 - vm, q1 = vp - v0;
+          if constexpr (!uniform) geo = ext.primitive();
+          const FacePair d = face_increments<W, uniform>(q0, q0, q1, q1, Arr4::Zero(), geo);
+          const Arr4 fm = v0 + d.minus, fp = v0 + d.plus;
+          store_faces(S, m, i, State{fm[0], fm[1], fm[2], fm[3]}, State{fp[0], fp[1], fp[2], fp[3]});
           vm = v0;
           v0 = vp;
+          if constexpr (!uniform) ext.advance(S, seg, i);
         }
       }
     } else {
@@ -229,7 +291,7 @@ struct LagrangianScheme::Impl {
       }
       Arr4 qm2 = qmm, qm = q_ghost(ghost_l), q0 = q_real(seg.begin), qp = at(seg.begin + 3);
       for (std::size_t i = seg.begin; i < seg.end; ++i) {
-        Arr4 qp2;
+        Arr4 qp2 = qp;
         if constexpr (four) qp2 = at(i + 4);
         // Step 2a (4.7): W = L_i Q for the stencil cells, L_i from the state of cell i. WENO3 is
         // invariant under adding a constant, so the fields are taken relative to cell i,
@@ -238,20 +300,19 @@ struct LagrangianScheme::Impl {
         const CharacteristicBasis b = characteristic_basis(m, cell(S, i));
         const Arr4 cm = b.to_characteristic(qm - q0);
         const Arr4 cp = b.to_characteristic(qp - q0);
+        if constexpr (!uniform) geo = ext.by_width();
         // Step 2b: WENO3 on each characteristic field (both faces of the cell at once); relative to
         // cell i the centre value is 0, so the increments are the face values.
         FacePair f;
+        Arr4 noise = Arr4::Zero(), cmm = -cm, cpp = cp;
         if constexpr (four) {
-          const Arr4 cmm = b.to_characteristic(qm2 - q0);
-          const Arr4 cpp = b.to_characteristic(qp2 - q0);
+          cmm = b.to_characteristic(qm2 - q0);
+          cpp = b.to_characteristic(qp2 - q0);
           // the characteristic fields' natural scales (L_V rows: density, pressure, and the two
           // dimensionless acoustic amplitudes) for the noise floor
-          Arr4 noise;
           noise << z4_noise_floor(b.rho), z4_noise_floor(b.rho * b.c * b.c), z4_noise_floor(1.0), z4_noise_floor(1.0);
-          f = four_point_increments<W>(cm - cmm, -cm, cp, cpp - cp, noise);
-        } else {
-          f = weno3_increments<W>(-cm, cp);
         }
+        f = face_increments<W, uniform>(cm - cmm, -cm, cp, cpp - cp, noise, geo);
         // Step 2c (4.8): back to Q with R_i, then to primitives with the own EOS.
         State minus = primitive(m, Arr4(q0 + b.from_characteristic(f.minus)));
         State plus = primitive(m, Arr4(q0 + b.from_characteristic(f.plus)));
@@ -260,13 +321,18 @@ struct LagrangianScheme::Impl {
           // stencil uniform at the yield surface gets faces on both sides of it; the radial return
           // clips only those beyond, biasing the faces towards elastic states (the piston's
           // precursor plateau deficit, verification/scheme/convergence_test.cpp).
-          if constexpr (four) {
-            const double ns = z4_noise_floor(b.rho * b.c * b.c);
+          const double ns = z4_noise_floor(b.rho * b.c * b.c);
+          if constexpr (uniform && four) {
             minus.s = four_point<W>(qp[3], q0[3], qm[3], qm2[3], ns);
             plus.s = four_point<W>(qm[3], q0[3], qp[3], qp2[3], ns);
-          } else {
+          } else if constexpr (uniform) {
             minus.s = weno3<W>(qp[3], q0[3], qm[3]);
             plus.s = weno3<W>(qm[3], q0[3], qp[3]);
+          } else {
+            // the raw differences of Q, of which lane 3 is s's
+            const FacePair fs = face_increments<W, false>(qm - qm2, q0 - qm, qp - q0, qp2 - qp, Arr4::Constant(ns), geo);
+            minus.s = q0[3] + fs.minus[3];
+            plus.s = q0[3] + fs.plus[3];
           }
         }
         store_faces(S, m, i, minus, plus);
@@ -276,10 +342,10 @@ struct LagrangianScheme::Impl {
         if constexpr (four) qp = qp2;
         else if (i + 2 < seg.end) qp = q_real(i + 2);
         else qp = q_ghost(ghost_r);
+        if constexpr (!uniform) ext.advance(S, seg, i);
       }
     }
   }
-
   // ---- Step 3: the Riemann problems at the nodes -------------------------------------------------
   template <class Solver, class Speeds, LinearEos EL, LinearEos ER>
   EP1D_INLINE static void solve_node(LagrangianScheme& S, const Solver& solver, Speeds ws, const Medium<EL>& ml,
@@ -447,13 +513,35 @@ struct LagrangianScheme::Impl {
 
   // ---- Step 4: one Shu-Osher stage U = a U0 + b (U + dt L(U)) (4.19)-(4.21) ---------------------
   /// The cells of one segment. The physics is a template choice made once per segment: a fluid
-  /// segment has no stress update at all; a solid one the rate form (4.15) or the exact-log form.
-  enum class Deviator { none, rate, exact_log };
+  /// segment has no stress update at all; a solid one the rate form (4.15), with or without the
+  /// covariance term of its volume average.
+  enum class Deviator { none, rate, average_rate };
+
+  /// The covariance term of the volume average of s over a moving cell (CONVENTIONS.md, "The
+  /// deviator as a volume average"): d s_i / dt = ((4/3) mu du* + int (s - s_i) u_x dx) / dx_i, and
+  /// int (s - s_i) u_x dx = s_x u_xx dx^3 / 12 + O(dx^5). s_x and u_xx from the three cell values
+  /// about i (centres c), on the non-uniform mesh; sm, s0, sp, um, u0, up of cells i-1, i, i+1.
+  [[nodiscard]] EP1D_INLINE static double covariance_rate(double cm, double c0, double cp, double sm, double sp,
+                                                        double um, double u0, double up, double dx) noexcept {
+    const double s_x = (sp - sm) / (cp - cm);
+    const double u_xx = 2.0 * ((up - u0) / (cp - c0) - (u0 - um) / (c0 - cm)) / (cp - cm);
+    return s_x * u_xx * dx * dx * (1.0 / 12.0);
+  }
+
   template <Deviator D, bool Yield>
   static void update_segment(LagrangianScheme& S, const Segment& seg, double dt, ShuOsherStage st, double k43mu,
                              double y0) {
     Mesh& mesh = S.mesh_;
     const double a = st.a, b = st.b;
+    // average-rate reads s and u of both neighbours (the stage's values: s before this loop writes
+    // it); across a segment end only the periodic wrap of a one-material domain is a neighbour, and
+    // an end cell without one takes (4.15) alone.
+    const std::size_t n = mesh.cells();
+    const double period = mesh.x[n] - mesh.x[0];
+    const bool wrap_l = S.periodic_ && seg.begin == 0 && seg.end == n, wrap_r = wrap_l;
+    const auto centre = [&](std::size_t k) { return 0.5 * (mesh.x[k] + mesh.x[k + 1]); };
+    double s_left = wrap_l ? mesh.s[n - 1] : 0.0;   // s of cell i-1 before this stage's update
+    const double s_first = mesh.s[seg.begin];        // for the wrap at the right end
     for (std::size_t i = seg.begin; i < seg.end; ++i) {
       // (4.4)-(4.5): d(m u)/dt = sigma*_{i+1/2} - sigma*_{i-1/2}, d(m E)/dt = (sigma* u*)_{i+1/2} - (sigma* u*)_{i-1/2};
       // each cell takes the stress on its own side of the contact.
@@ -464,11 +552,23 @@ struct LagrangianScheme::Impl {
       mesh.momentum[i] = a * S.momentum0_[i] + b * (mesh.momentum[i] + dt * dmom);
       mesh.energy[i] = a * S.energy0_[i] + b * (mesh.energy[i] + dt * de);
       if constexpr (D != Deviator::none) {
-        // (4.15) rate form, or the exact-log form over the Euler sub-step dx -> dx + dt du.
-        const double du_dx = (ur - ul) / (mesh.x[i + 1] - mesh.x[i]);
-        const double ds = D == Deviator::exact_log ? k43mu * std::log1p(dt * du_dx) : k43mu * dt * du_dx;
+        // Step 4a (4.15): the rate form; average-rate adds the covariance term.
+        const double dx = mesh.x[i + 1] - mesh.x[i];
+        double ds = k43mu * dt * (ur - ul) / dx;
+        const double s_own = mesh.s[i];
+        if constexpr (D == Deviator::average_rate) {
+          const bool has_l = i > seg.begin || wrap_l, has_r = i + 1 < seg.end || wrap_r;
+          if (has_l && has_r) [[likely]] {
+            const std::size_t l = i > seg.begin ? i - 1 : n - 1, r = i + 1 < seg.end ? i + 1 : 0;
+            const double cl = i > seg.begin ? centre(l) : centre(l) - period;
+            const double cr = i + 1 < seg.end ? centre(r) : centre(r) + period;
+            const double s_right = i + 1 < seg.end ? mesh.s[r] : s_first;
+            ds += dt * covariance_rate(cl, centre(i), cr, s_left, s_right, S.u_[l], S.u_[i], S.u_[r], dx);
+          }
+          s_left = s_own;
+        }
         // The radial return (3.40) after every stage (a material with a yield surface only).
-        const double s_trial = a * S.s0_[i] + b * (mesh.s[i] + ds);
+        const double s_trial = a * S.s0_[i] + b * (s_own + ds);
         mesh.s[i] = Yield ? radial_return(s_trial, y0) : s_trial;
       }
     }
@@ -478,7 +578,7 @@ struct LagrangianScheme::Impl {
     Mesh& mesh = S.mesh_;
     const std::size_t n = mesh.cells();
     const double a = st.a, b = st.b;
-    const bool log_update = S.options_.stress_update == StressUpdate::exact_log;
+    const bool average_update = S.options_.stress_update == StressUpdate::average_rate;
     for (const Segment& seg : mesh.segments) {
       const Material& mat = S.materials_[seg.material];
       const double k43mu = (4.0 / 3.0) * mat.shear_modulus();
@@ -486,9 +586,9 @@ struct LagrangianScheme::Impl {
       const bool yield = mat.can_yield();
       if (!mat.has_strength())
         update_segment<Deviator::none, false>(S, seg, dt, st, k43mu, y0);
-      else if (log_update)
-        yield ? update_segment<Deviator::exact_log, true>(S, seg, dt, st, k43mu, y0)
-              : update_segment<Deviator::exact_log, false>(S, seg, dt, st, k43mu, y0);
+      else if (average_update)
+        yield ? update_segment<Deviator::average_rate, true>(S, seg, dt, st, k43mu, y0)
+              : update_segment<Deviator::average_rate, false>(S, seg, dt, st, k43mu, y0);
       else
         yield ? update_segment<Deviator::rate, true>(S, seg, dt, st, k43mu, y0)
               : update_segment<Deviator::rate, false>(S, seg, dt, st, k43mu, y0);

@@ -2,13 +2,18 @@
 //
 // Each field is a named choice (registry.hpp) or a number. The defaults live here only, and are the
 // paper's scheme (section 4: MHLLCEP with its wave speeds (3.37), characteristic WENO3, TVD-RK3
-// (4.19)-(4.21), CFL 0.5) with one exception, the WENO3 weights: the paper's Liu et al. 2018
-// indicators (`liu`, absolute eps = 1e-6) leave the characteristic acoustic amplitudes (~1e-3) nearly
-// linear, and the scheme converges to wrong elastic precursors; the four-point z4 weights fix those
-// but ring behind strong plastic shocks and unload the plastic zone inside the yield surface. The
-// default `z-squared` converges on the scene families (verification/families) and is second order on
-// smooth data; kPaperOptions is the paper's configuration, reproduced as printed. Every output and
-// golden records the resolved struct (io/options_json.hpp).
+// (4.19)-(4.21), CFL 0.5) with three exceptions:
+// - the WENO3 weights: the paper's Liu et al. 2018 indicators (`liu`, absolute eps = 1e-6) leave
+//   the characteristic acoustic amplitudes (~1e-3) nearly linear, and the scheme converges to wrong
+//   elastic precursors; the four-point z4 weights fix those but ring behind strong plastic shocks
+//   and unload the plastic zone inside the yield surface. The default `z-squared` converges on the
+//   scene families (verification/families) and is second order on smooth data;
+// - the WENO3 mesh coefficients (`cell-widths`: the paper's uniform-mesh ones are second order on
+//   the Lagrangian mesh, whose widths follow the density) and
+// - the stress update (`average-rate`: (4.15) with the covariance term of the cell's volume average
+//   of s_xx, third order where (4.15) alone is second); solver/CONVENTIONS.md explains both.
+// kPaperOptions is the paper's configuration, reproduced as printed. Every output and golden
+// records the resolved struct (io/options_json.hpp).
 #pragma once
 
 #include <array>
@@ -51,11 +56,11 @@ constexpr std::string_view choice_kind(Reconstruction) noexcept { return "recons
 enum class WenoWeights { js, z, liu, liu_relative, z4, z_squared };
 inline constexpr std::array<Choice<WenoWeights>, 6> kWenoWeights{{
     {"js", WenoWeights::js, "Jiang-Shu: alpha_k = d_k/(eps + beta_k)^2, eps = 1e-6"},
-    {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40; SECOND order on smooth data (Table 5.1 L1 orders 2.1-2.4)"},
+    {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40; SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.7-2.4, Linf down to 0.9 at the extrema)"},
     {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13]; the paper's configuration): third order on smooth data; converges to wrong elastic precursors (eps absolute against characteristic amplitudes ~1e-3)"},
     {"liu-relative", WenoWeights::liu_relative, "liu indicators with eps = 1e-6 (q0^2 + q1^2): scale-invariant (weights from the data's shape only); second order at face-centred extrema of smooth data"},
     {"z4", WenoWeights::z4, "ep1d's four-point weights: WENO-Z form, power 2, tau = squared third difference of the 4 cells about the face, floor 1e-2 of their squared differences (scale-invariant; third order at critical points)"},
-    {"z-squared", WenoWeights::z_squared, "z4's form and floor with the WENO3-Z tau = |beta0 - beta1|: no ringing behind strong plastic shocks (yield deficit 2e-3 where z4 leaves 0.45); SECOND order on smooth data (Table 5.1 L1 2.1-2.4)"},
+    {"z-squared", WenoWeights::z_squared, "z4's form and floor with the WENO3-Z tau = |beta0 - beta1|: no ringing behind strong plastic shocks (yield deficit 2e-3 where z4 leaves 0.45); SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.8-2.5, Linf down to 0.6 at the extrema)"},
 }};
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
@@ -64,10 +69,18 @@ enum class ReconVariables { characteristic, characteristic_s, primitive };
 inline constexpr std::array<Choice<ReconVariables>, 3> kReconVariables{{
     {"characteristic", ReconVariables::characteristic, "paper 4.1.1: project onto the eigenvectors of J (3.3) of cell i"},
     {"characteristic-s", ReconVariables::characteristic_s, "as characteristic for (rho, rho u, rho E); s_xx component-wise (a stencil at the yield surface keeps its faces there)"},
-    {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx)"},
+    {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx); SECOND order on smooth data: p of a cell is the EOS of its averages, not their average (accuracy scene L1 orders 2.9 at N = 100, 2.4-2.65 at 800)"},
 }};
 constexpr std::span<const Choice<ReconVariables>> choices(ReconVariables) noexcept { return kReconVariables; }
 constexpr std::string_view choice_kind(ReconVariables) noexcept { return "reconstruction variables"; }
+
+enum class WenoMesh { uniform, cell_widths };
+inline constexpr std::array<Choice<WenoMesh>, 2> kWenoMeshes{{
+    {"uniform", WenoMesh::uniform, "the paper's: WENO3 candidates and ideal weights of a uniform mesh; SECOND order on smooth data, where the Lagrangian cells' widths follow the density"},
+    {"cell-widths", WenoMesh::cell_widths, "candidates and ideal weights from the stencil's current cell widths (cell masses for u in primitive variables; neighbour width ratios clipped at 1.2): third order on the moving non-uniform mesh"},
+}};
+constexpr std::span<const Choice<WenoMesh>> choices(WenoMesh) noexcept { return kWenoMeshes; }
+constexpr std::string_view choice_kind(WenoMesh) noexcept { return "WENO mesh coefficients"; }
 
 // ---- Time integration -------------------------------------------------------------------------
 enum class TimeIntegrator { ssprk3, euler };
@@ -79,10 +92,10 @@ constexpr std::span<const Choice<TimeIntegrator>> choices(TimeIntegrator) noexce
 constexpr std::string_view choice_kind(TimeIntegrator) noexcept { return "time integrator"; }
 
 // ---- Deviatoric-stress update -----------------------------------------------------------------
-enum class StressUpdate { rate, exact_log };
+enum class StressUpdate { rate, average_rate };
 inline constexpr std::array<Choice<StressUpdate>, 2> kStressUpdates{{
-    {"rate", StressUpdate::rate, "(4.15): ds/dt = (4/3) mu (u*_{i+1/2} - u*_{i-1/2}) / dx_i"},
-    {"exact-log", StressUpdate::exact_log, "s <- s - (4/3) mu ln(rho_new/rho_old) (the authors' code)"},
+    {"rate", StressUpdate::rate, "(4.15): ds/dt = (4/3) mu (u*_{i+1/2} - u*_{i-1/2}) / dx_i (the paper's); SECOND order in s_xx on smooth data"},
+    {"average-rate", StressUpdate::average_rate, "(4.15) plus the cell's covariance term s_x u_xx dx_i^2 / 12: the volume average of s_xx to third order"},
 }};
 constexpr std::span<const Choice<StressUpdate>> choices(StressUpdate) noexcept { return kStressUpdates; }
 constexpr std::string_view choice_kind(StressUpdate) noexcept { return "stress update"; }
@@ -94,18 +107,22 @@ struct Options {
   Reconstruction reconstruction = Reconstruction::weno3;
   WenoWeights weights = WenoWeights::z_squared;
   ReconVariables variables = ReconVariables::characteristic;
+  WenoMesh mesh = WenoMesh::cell_widths;
   TimeIntegrator time = TimeIntegrator::ssprk3;
-  StressUpdate stress_update = StressUpdate::rate;
+  StressUpdate stress_update = StressUpdate::average_rate;
   double cfl = 0.5;
 
   friend constexpr bool operator==(const Options&, const Options&) = default;
 };
 
-/// The paper's configuration (section 4), as printed: the defaults with the `liu` weights. The
-/// reports and the families show it beside the default; `--set scheme.weights=liu` selects it.
+/// The paper's configuration (section 4), as printed: the `liu` weights, uniform-mesh coefficients
+/// and the rate form (4.15). `--set scheme.weights=liu --set scheme.mesh=uniform --set
+/// scheme.stress_update=rate` selects it.
 inline constexpr Options kPaperOptions = [] {
   Options o;
   o.weights = WenoWeights::liu;
+  o.mesh = WenoMesh::uniform;
+  o.stress_update = StressUpdate::rate;
   return o;
 }();
 

@@ -77,7 +77,8 @@ struct ExactReference {
 /// The exact solution on the scene's own Lagrangian mesh at t: the cells keep their initial
 /// masses, and their faces are where the exact density accumulates those masses (integrating rho
 /// from the left end, which moves with the exact velocity there). Values are exact cell averages
-/// (rho = m / dx; u, p, s_xx, sigma, e mass-weighted) of the piecewise-constant wave pattern; a fan
+/// (rho = m / dx; u, p, sigma, e mass-weighted; s_xx volume-weighted, as the scheme's cell value of
+/// s is its volume average) of the piecewise-constant wave pattern; a fan
 /// is cut into 64 uniform sub-intervals in xi, each at its midpoint state (second order in the
 /// sub-interval, ~1e-4 of the fan's jump; none of the paper's Riemann scenes has a fan by t_end).
 struct ExactOnMesh {
@@ -87,7 +88,8 @@ struct ExactOnMesh {
 };
 [[nodiscard]] ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene, double t);
 
-/// Projection of a fine profile onto the coarse profile's cells in the mass coordinate.
+/// Projection of a fine profile onto the coarse profile's cells in the mass coordinate (s_xx weighted
+/// by volume, the other fields by mass; rho = mass / volume).
 [[nodiscard]] Profile project_in_mass(const Profile& fine, const Profile& coarse);
 
 }  // namespace ep1d::harness

@@ -9,7 +9,7 @@
 //                "initial": {"rho": F, "u": F, "p": F, "s_xx": F}}, ...],  left to right, contiguous
 //    "boundaries": {"left": B, "right": B},
 //    "t_end": NUMBER > 0,
-//    "scheme": {"riemann", "wave_speeds", "reconstruction", "weights", "variables", "time",
+//    "scheme": {"riemann", "wave_speeds", "reconstruction", "weights", "variables", "mesh", "time",
 //               "stress_update": NAME, "cfl": NUMBER in (0, 1]}   (all optional: Options{} defaults)}
 //   F: a number, or the smooth form {"mean": a, "amplitude": b, "wavelength": L > 0, "phase": phi}
 //      meaning a + b sin(2 pi x / L + phi) (phase optional, default 0); used by accuracy.json (5.1).

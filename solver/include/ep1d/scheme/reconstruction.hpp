@@ -16,6 +16,7 @@
 // M = dQ/dV:  R_Q = M R_V,  L_Q = L_V M^{-1}.  Eigenvalue order (3.4): (u, u, u - c, u + c).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -135,7 +136,7 @@ struct Z4 {
 ///    beryllium at 1000 m/s (N = 1600): yield deficit behind the plastic shock 2e-3 (z4: 0.45), star
 ///    stress error 1.5e-5 (z4: 1.5e-3);
 ///  - at a smooth extremum tau / beta is O(1), so the weights leave the ideal ones there and the
-///    smooth accuracy test is second order (Table 5.1 L1 orders 2.1-2.4, errors ~100x z4's): the
+///    smooth accuracy test is second order (L1 orders 1.8-2.5 to N = 800, errors 100-200x z4's): the
 ///    price of the first property. `ep1d list` says so.
 /// The mirror (u_{i+1}, u_i, u_{i-1}, u_{i-2}) gives u_{i-1/2}^+.
 [[nodiscard]] inline double weno3_zsq(double um, double u0, double up, double upp, double noise = 0.0) noexcept {
@@ -155,22 +156,64 @@ struct FacePair {
   Arr4 minus, plus;
 };
 
-/// Both faces of cell i as increments over u_i, four fields at a time, from the one-sided differences
-/// q0 = u_i - u_{i-1}, q1 = u_{i+1} - u_i: the same weights as weno3<W> (which stays the scalar
-/// reference: reconstruction_test compares the two). The candidates are u_i + q0/2 and u_i + q1/2
-/// for x_{i+1/2}^-; mirroring the stencil maps (q0, q1) to (-q1, -q0), so the two faces share the
-/// smoothness indicators, swapped. For js and liu, alpha_k = d_k / B_k with (d0, d1) = (1/3, 2/3),
-/// so the weighted sum is cross-multiplied: (B1 q0 + 2 B0 q1) / (2 (B1 + 2 B0)), one division a face.
+/// The stencil geometry of cell i for WENO3 on a non-uniform mesh, per field: with the widths
+/// h_{i-1}, h_i, h_{i+1} of the three cells (solver/CONVENTIONS.md, "WENO3 on the Lagrangian mesh"),
+///   x_{i+1/2}^-: candidates u_i + l q0 and u_i + r q1, ideal weights (dp0, 1 - dp0),
+///   x_{i-1/2}^+: candidates u_i - r q1 and u_i - l q0, ideal weights (dm0, 1 - dm0),
+///   l = h_i / (h_{i-1} + h_i),  r = h_i / (h_i + h_{i+1}),
+///   dp0 = h_{i+1} / (h_{i-1} + h_i + h_{i+1}),  dm0 = h_{i-1} / (h_{i-1} + h_i + h_{i+1}).
+/// Each candidate is the linear function with the two cells' averages; the ideal weights make their
+/// combination the face value of the quadratic with all three averages (exact for quadratics on any
+/// mesh; reconstruction_test). A uniform mesh gives l = r = 1/2, dp0 = dm0 = 1/3: the paper's.
+struct StencilGeometry {
+  Arr4 l, r, dp0, dm0;
+};
+
+/// The geometry of one field from its three cell widths (or masses).
+struct StencilWidths {
+  double l, r, dp0, dm0;
+};
+
+/// The largest neighbour-to-cell width ratio the geometry takes; wider ratios are clipped to it. A
+/// smooth mesh has ratios 1 + O(h) (1.013 on the accuracy scene at N = 50); ratios beyond 1.2 are
+/// a discontinuity (a contact or a shock compresses the cells by its density ratio), where the
+/// widths say nothing about the profile's shape and the extreme coefficients (l, r -> 0 or 1) only
+/// extrapolate the one-sided candidate further. Measured at N = 400, density overshoot of toro-3 /
+/// toro-4 / toro-5: unclipped 3.8 % / 3.8 % / 19.8 %, clipped at 1.5: 1.7 / 1.7 / 15.2 %, at 1.2:
+/// 0.98 / 0.88 / 16.6 %, at 1.1: 1.1 / 0.80 / 17.4 %; the uniform mesh's: 1.2 / 0.87 / 17.2 %.
+inline constexpr double kMaxWidthRatio = 1.2;
+
+[[nodiscard]] EP1D_INLINE StencilWidths stencil_widths(double hm, double h0, double hp) noexcept {
+  hm = std::clamp(hm, h0 / kMaxWidthRatio, h0 * kMaxWidthRatio);
+  hp = std::clamp(hp, h0 / kMaxWidthRatio, h0 * kMaxWidthRatio);
+  const double inv_h = 1.0 / (hm + h0 + hp);
+  return {h0 / (hm + h0), h0 / (h0 + hp), hp * inv_h, hm * inv_h};
+}
+[[nodiscard]] EP1D_INLINE StencilGeometry uniform_geometry(const StencilWidths& w) noexcept {
+  return {Arr4::Constant(w.l), Arr4::Constant(w.r), Arr4::Constant(w.dp0), Arr4::Constant(w.dm0)};
+}
+
+/// The nonlinear parts of the weights of both faces, before the ideal weights: alpha = d_k x factor.
+///   x_{i+1/2}^-: p0 (the candidate with q0) and p1 (with q1);
+///   x_{i-1/2}^+: m0 (the candidate with q1, the mirror's q0) and m1 (with q0).
+/// For js and liu alpha_k = d_k / B_k, cross-multiplied: p0 = B1, p1 = B0, m0 = B0, m1 = B1 (one
+/// division a face). The mirror maps (q0, q1) to (-q1, -q0), so the faces share the indicators, swapped.
+struct WeightFactors {
+  Arr4 p0, p1, m0, m1;
+};
+
+/// The three-point weights' factors from q0 = u_i - u_{i-1}, q1 = u_{i+1} - u_i: the same weights as
+/// weno3<W> (which stays the scalar reference: reconstruction_test compares the two).
 template <WenoWeights W>
-[[nodiscard]] EP1D_INLINE FacePair weno3_increments(const Arr4& q0, const Arr4& q1) noexcept {
-  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point_increments<W>");
+[[nodiscard]] EP1D_INLINE WeightFactors weno3_factors(const Arr4& q0, const Arr4& q1) noexcept {
+  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point_factors<W>");
   if constexpr (W == WenoWeights::z) {
     // Don-Borges 2013 WENO-Z, eps = 1e-40: alpha_k = d_k (1 + tau / (beta_k + eps)).
     constexpr double eps = 1e-40;
     const Arr4 b0 = q0 * q0, b1 = q1 * q1;
     const Arr4 tau = (b0 - b1).abs();
     const Arr4 g0 = 1.0 + tau / (b0 + eps), g1 = 1.0 + tau / (b1 + eps);
-    return {-0.5 * (g1 * q1 + 2.0 * g0 * q0) / (g1 + 2.0 * g0), 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1)};
+    return {g0, g1, g1, g0};
   } else {
     Arr4 B0, B1;
     if constexpr (W == WenoWeights::js) {
@@ -190,49 +233,76 @@ template <WenoWeights W>
       B0 = t0 * t0 + floor;
       B1 = t1 * t1 + floor;
     }
-    return {-0.5 * (B0 * q1 + 2.0 * B1 * q0) / (B0 + 2.0 * B1), 0.5 * (B1 * q0 + 2.0 * B0 * q1) / (B1 + 2.0 * B0)};
+    return {B1, B0, B0, B1};
   }
 }
 
-/// Both faces of cell i as increments over u_i with the four-point Z weights (weno3_z4, which is the
-/// scalar reference), from the differences qm = u_{i-1} - u_{i-2}, q0, q1 and qp = u_{i+2} - u_{i+1},
-/// and each field's noise floor (z4_noise_floor).
-/// Each face has its own tau (the four cells about it); the betas are shared, swapped, as in
-/// weno3_increments.
-[[nodiscard]] EP1D_INLINE FacePair weno3_z4_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
-                                                       const Arr4& noise) noexcept {
-  const Arr4 tm = (q1 - 2.0 * q0 + qm).square(), tp = (qp - 2.0 * q1 + q0).square();
-  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
-  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
-  // x_{i+1/2}^-: candidates q0/2 (d = 1/3, beta = q0^2), q1/2 (d = 2/3, beta = q1^2).
-  const Arr4 g0p = 1.0 + (tp / (b0 + fp)).square(), g1p = 1.0 + (tp / (b1 + fp)).square();
-  // x_{i-1/2}^+: the mirror, candidates -q1/2 (d = 1/3, beta = q1^2), -q0/2 (d = 2/3, beta = q0^2).
-  const Arr4 g0m = 1.0 + (tm / (b1 + fm)).square(), g1m = 1.0 + (tm / (b0 + fm)).square();
-  return {-0.5 * (g0m * q1 + 2.0 * g1m * q0) / (g0m + 2.0 * g1m), 0.5 * (g0p * q0 + 2.0 * g1p * q1) / (g0p + 2.0 * g1p)};
-}
-
-/// Both faces of cell i with the `z-squared` weights (weno3_zsq is the scalar reference); the same
-/// arguments as weno3_z4_increments. Both faces share tau = |q0^2 - q1^2| and the betas, swapped.
-[[nodiscard]] EP1D_INLINE FacePair weno3_zsq_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
-                                                        const Arr4& noise) noexcept {
-  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
-  const Arr4 tau = (b0 - b1).abs();
-  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
-  const Arr4 g0p = 1.0 + (tau / (b0 + fp)).square(), g1p = 1.0 + (tau / (b1 + fp)).square();
-  const Arr4 g0m = 1.0 + (tau / (b1 + fm)).square(), g1m = 1.0 + (tau / (b0 + fm)).square();
-  return {-0.5 * (g0m * q1 + 2.0 * g1m * q0) / (g0m + 2.0 * g1m), 0.5 * (g0p * q0 + 2.0 * g1p * q1) / (g0p + 2.0 * g1p)};
-}
-
-/// The four-point weights (z4, z-squared) by tag: both faces, and the scalar reference.
+/// The four-point weights' factors (weno3_z4 and weno3_zsq are the scalar references), from the
+/// differences qm = u_{i-1} - u_{i-2}, q0, q1 and qp = u_{i+2} - u_{i+1}, and each field's noise
+/// floor (z4_noise_floor). z4: each face has its own tau (the four cells about it); z-squared: both
+/// faces share tau = |q0^2 - q1^2|. The betas are shared, swapped.
 template <WenoWeights W>
-inline constexpr bool kFourPoint = W == WenoWeights::z4 || W == WenoWeights::z_squared;
+[[nodiscard]] EP1D_INLINE WeightFactors four_point_factors(const Arr4& qm, const Arr4& q0, const Arr4& q1,
+                                                           const Arr4& qp, const Arr4& noise) noexcept {
+  static_assert(W == WenoWeights::z4 || W == WenoWeights::z_squared);
+  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
+  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
+  Arr4 tm, tp;
+  if constexpr (W == WenoWeights::z4) {
+    tm = (q1 - 2.0 * q0 + qm).square();
+    tp = (qp - 2.0 * q1 + q0).square();
+  } else {
+    tm = tp = (b0 - b1).abs();
+  }
+  // x_{i+1/2}^-: candidates with q0 (beta = q0^2) and q1 (beta = q1^2); x_{i-1/2}^+: the mirror,
+  // candidates with q1 (beta = q1^2) and q0 (beta = q0^2).
+  return {1.0 + (tp / (b0 + fp)).square(), 1.0 + (tp / (b1 + fp)).square(), 1.0 + (tm / (b1 + fm)).square(),
+          1.0 + (tm / (b0 + fm)).square()};
+}
 
+/// Both faces of cell i as increments over u_i on a uniform mesh (l = r = 1/2, d0 = 1/3, d1 = 2/3),
+/// cross-multiplied: (p0 q0 + 2 p1 q1) / (2 (p0 + 2 p1)).
+[[nodiscard]] EP1D_INLINE FacePair combine_uniform(const WeightFactors& f, const Arr4& q0, const Arr4& q1) noexcept {
+  return {-0.5 * (f.m0 * q1 + 2.0 * f.m1 * q0) / (f.m0 + 2.0 * f.m1), 0.5 * (f.p0 * q0 + 2.0 * f.p1 * q1) / (f.p0 + 2.0 * f.p1)};
+}
+
+/// Both faces of cell i as increments over u_i with the stencil's own geometry (StencilGeometry).
+[[nodiscard]] EP1D_INLINE FacePair combine(const WeightFactors& f, const Arr4& q0, const Arr4& q1,
+                                           const StencilGeometry& g) noexcept {
+  const Arr4 ap0 = g.dp0 * f.p0, ap1 = (1.0 - g.dp0) * f.p1;
+  const Arr4 am0 = g.dm0 * f.m0, am1 = (1.0 - g.dm0) * f.m1;
+  const Arr4 lq0 = g.l * q0, rq1 = g.r * q1;
+  return {-(am0 * rq1 + am1 * lq0) / (am0 + am1), (ap0 * lq0 + ap1 * rq1) / (ap0 + ap1)};
+}
+
+/// Both faces of cell i as increments over u_i, four fields at a time, from the one-sided differences
+/// q0 = u_i - u_{i-1}, q1 = u_{i+1} - u_i, on a uniform mesh.
+template <WenoWeights W>
+[[nodiscard]] EP1D_INLINE FacePair weno3_increments(const Arr4& q0, const Arr4& q1) noexcept {
+  return combine_uniform(weno3_factors<W>(q0, q1), q0, q1);
+}
+
+/// As weno3_increments, with four-point weights (qm, qp: the outer differences; see four_point_factors).
 template <WenoWeights W>
 [[nodiscard]] EP1D_INLINE FacePair four_point_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
                                                          const Arr4& noise) noexcept {
-  static_assert(kFourPoint<W>);
-  if constexpr (W == WenoWeights::z4) return weno3_z4_increments(qm, q0, q1, qp, noise);
-  else return weno3_zsq_increments(qm, q0, q1, qp, noise);
+  return combine_uniform(four_point_factors<W>(qm, q0, q1, qp, noise), q0, q1);
+}
+
+/// The four-point weights (z4, z-squared) by tag.
+template <WenoWeights W>
+inline constexpr bool kFourPoint = W == WenoWeights::z4 || W == WenoWeights::z_squared;
+
+/// Both faces of cell i, any weights, with or without the stencil's geometry: the sweeps' entry point.
+/// qm and qp are read by the four-point weights only.
+template <WenoWeights W, bool Uniform>
+[[nodiscard]] EP1D_INLINE FacePair face_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
+                                                   const Arr4& noise, const StencilGeometry& g) noexcept {
+  WeightFactors f;
+  if constexpr (kFourPoint<W>) f = four_point_factors<W>(qm, q0, q1, qp, noise);
+  else f = weno3_factors<W>(q0, q1);
+  if constexpr (Uniform) return combine_uniform(f, q0, q1);
+  else return combine(f, q0, q1, g);
 }
 
 template <WenoWeights W>
