@@ -63,8 +63,10 @@ void check_orders(const json& study, std::size_t up_to_n, double min_l1, double 
 TEST(Table51, ThirdOrderAgainstTheN2000Reference) {
   const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null()) << "the ladder fixture did not run";
-  // The paper's levels N = 50 ... 400: L1 >= 2.8 (the paper: 2.97, 2.81, 2.63; third order minus
-  // the WENO3 weights' nonlinearity), Linf >= 2.0 (the paper's Linf orders fall to 2.33).
+  // The paper's levels N = 50 ... 400: L1 >= 2.8 (the paper: 2.97, 2.81, 2.63; measured 2.84, 2.99,
+  // 2.82 for rho and s_xx), Linf >= 2.0 (the paper's Linf orders fall to 2.33; measured 2.15-2.50).
+  // Primitive variables are second order asymptotically (SmoothOrders below): p of a cell is the
+  // EOS of its averages, not the average of p.
   check_orders(study, 400, 2.8, 2.0);
 }
 
@@ -79,50 +81,42 @@ TEST(Table51, ErrorsAtN400AreNoLargerThanThePapers) {
   }
 }
 
-TEST(Table51, RhoAndSxxConvergeAtN800) {
-  // N = 800 against N = 2000: the L1 order between 400 and 800 falls below three (measured 2.78
-  // for rho, 2.47 for s_xx with primitive variables; against an integer-ratio N = 4000 reference
-  // the characteristic scheme gives 2.02 for rho, so it is the scheme, not the projection): the
-  // WENO3 weights are fully nonlinear at this resolution, as the paper's own falling orders
-  // (2.97, 2.81, 2.63) suggest. Recorded, not hidden: this bound catches a regression to first
-  // order.
-  const json study = load("accuracy-primitive-2000.json");
-  ASSERT_FALSE(study.is_null());
-  const std::size_t i = level(study, 800);
-  for (const Paper& p : kPaper) EXPECT_GE(study["fields"][p.field]["L1_order"][i - 1].get<double>(), 1.5) << p.field;
-}
+// The ladders' N = 800 level is not asserted against N = 2000: 2000 / 800 is not an integer, and
+// the mass projection of the fine cells cut by a coarse face (a parabola per fine cell) is second
+// order, which the scheme's third order now reaches: s_xx's 400 -> 800 order is 0.44 against N =
+// 2000 and 2.52 against N = 8000 (primitive variables). N = 800 is held against integer-ratio
+// references by SmoothOrders (below).
 
-TEST(Table51, CharacteristicVariablesKeepTheirMeasuredOrders) {
-  // The scene's default (the paper's section 4.1.1: characteristic variables). Measured L1 orders
-  // rho 3.11, 3.27, 3.10 and s_xx 3.19, 3.40, 2.46 for N = 50 -> 400; Linf >= 3.2. The s_xx order
-  // between 200 and 400 is below the primitive variables' (2.98); not investigated further, plausibly
-  // the WENO weights acting on characteristic fields that mix the small s_xx amplitude (6e5 Pa)
-  // with the large pressure (1e12 Pa). Bound 2.3 L1 / 2.0 Linf: a regression of the projection or the weights drops
-  // these to <= 2.
+TEST(Table51, CharacteristicVariablesHoldTheTable) {
+  // The paper's own configuration (section 4.1.1: characteristic variables, liu weights), with the
+  // cell-width coefficients and the average-rate stress update (the defaults; CONVENTIONS.md).
+  // Measured L1 orders rho 2.99, 2.99, 3.01 and s_xx 2.99, 3.00, 3.01 for N = 50 -> 400; Linf >= 3.0;
+  // N = 400 errors rho 1.28e-7, s_xx 1.35e-6 (the paper: 2.25e-7, 2.39e-6). Bounds: the table's
+  // L1 2.8 and Linf 2.5, and the N = 400 errors no larger than the paper's. (With the uniform-mesh
+  // coefficients s_xx's 200 -> 400 order was 2.42-2.46 here: the mesh's O(h^2) term.)
   const json study = load("accuracy-characteristic-2000.json");
   ASSERT_FALSE(study.is_null());
-  check_orders(study, 400, 2.3, 2.0);
+  check_orders(study, 400, 2.8, 2.5);
+  const std::size_t i = level(study, 400);
+  for (const Paper& p : kPaper) EXPECT_LE(study["fields"][p.field]["L1"][i].get<double>(), p.l1_400) << p.field;
 }
 
 TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
-  // scheme.weights=z4 (the four-point weights that meet issue 4's order band on the shock scenes)
-  // on the paper's characteristic variables. Measured against N = 2000: L1 orders rho 3.12, 3.27,
-  // 3.10 and s_xx 3.19, 3.40, 2.46 for N = 50 -> 400 (as liu's: on this smooth solution both are
-  // near their linear weights), Linf >= 3.2; N = 400 errors rho 8.58e-8, s_xx 1.18e-6 (the paper:
-  // 2.25e-7, 2.39e-6). Bounds: the issue's L1 2.8 and Linf 2.0 for rho; for s_xx L1 2.3 (its
-  // 200 -> 400 order is the characteristic variables' 2.46, see CharacteristicVariablesKeepTheir-
-  // MeasuredOrders) and Linf 2.0; the N = 400 errors no larger than the paper's.
+  // scheme.weights=z4 (the four-point weights, third order at critical points) on the paper's
+  // characteristic variables. Measured against N = 2000: L1 orders rho 3.00, 3.00, 3.01 and s_xx
+  // 3.00, 3.00, 3.01 for N = 50 -> 400 (as liu's: on this smooth solution both are at their ideal
+  // weights), Linf >= 3.0; N = 400 errors rho 1.28e-7, s_xx 1.35e-6 (the paper: 2.25e-7,
+  // 2.39e-6). Bounds: the table's L1 2.8 and Linf 2.5; the N = 400 errors no larger than the paper's.
   const json study = load("accuracy-characteristic-z4-2000.json");
   ASSERT_FALSE(study.is_null()) << "the ladder fixture did not run";
   ASSERT_EQ(study.at("normalisation"), "paper");
   const std::size_t last = level(study, 400);
   for (const Paper& p : kPaper) {
-    const double min_l1 = std::string(p.field) == "rho" ? 2.8 : 2.3;
     const auto l1 = study["fields"][p.field]["L1_order"].get<std::vector<double>>();
     const auto linf = study["fields"][p.field]["Linf_order"].get<std::vector<double>>();
     for (std::size_t k = 0; k < last; ++k) {
-      EXPECT_GE(l1[k], min_l1) << p.field << " L1 order between levels " << k << " and " << k + 1;
-      EXPECT_GE(linf[k], 2.0) << p.field << " Linf order between levels " << k << " and " << k + 1;
+      EXPECT_GE(l1[k], 2.8) << p.field << " L1 order between levels " << k << " and " << k + 1;
+      EXPECT_GE(linf[k], 2.5) << p.field << " Linf order between levels " << k << " and " << k + 1;
     }
     const double ours = study["fields"][p.field]["L1"][last].get<double>();
     EXPECT_LE(ours, p.l1_400) << p.field;
@@ -133,8 +127,8 @@ TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
 TEST(Table51, CharacteristicLiuRelativeKeepsItsMeasuredOrders) {
   // scheme.weights=liu-relative (eps relative to the stencil; verification/scheme/convergence_test.cpp
   // for why it was tried): it FAILS the issue's bounds here and is recorded, not proposed. Measured
-  // L1 orders rho 2.50, 2.56, 1.83 and s_xx 2.50, 2.56, 1.81 for N = 50 -> 400, Linf 2.07, 2.80, 0.62
-  // (rho and s_xx alike); N = 400 errors rho 2.87e-6, s_xx 3.09e-5 (the paper: 2.25e-7, 2.39e-6).
+  // L1 orders rho 2.48, 2.54, 1.85 and s_xx 2.48, 2.53, 1.85 for N = 50 -> 400, Linf 2.07, 2.78, 0.64
+  // (rho and s_xx alike); N = 400 errors rho 2.90e-6, s_xx 3.09e-5 (the paper: 2.25e-7, 2.39e-6).
   // With the eps relative to the stencil the weights are fully nonlinear near the extrema of
   // every characteristic field. Bounds: measured minus ~0.1 (L1 1.7, Linf 0.5).
   const json study = load("accuracy-characteristic-liu-relative-2000.json");
@@ -146,6 +140,85 @@ TEST(Table51, ThirdOrderAgainstAFinerReference) {
   const json study = load("accuracy-primitive-8000.json");
   if (study.is_null()) GTEST_SKIP() << "the N = 8000 ladder runs in the slow tier (ctest -L slow)";
   check_orders(study, 400, 2.8, 2.0);
+}
+
+// ---- Every named choice at its design order on the smooth scene ---------------------------------
+// Ladders N = 50 ... 800 against the same scheme at N = 3200 (CMakeLists.txt: an integer ratio, 4
+// from the finest level, so that at third order the reference's own error is ~1/64 of the finest
+// level's and shifts its order by < 0.02). Every field the issue names: rho, u, p, s_xx.
+
+constexpr const char* kSmoothFields[] = {"rho", "u", "p", "s_xx"};
+
+struct Design {
+  const char* study;  ///< accuracy-<study>.json
+  double l1, linf;    ///< lower bounds on every level's L1 and Linf order, every field
+  const char* s_l1;   ///< nullptr, or a note that s_xx has its own L1 bound (below)
+  double s_min_l1;
+};
+
+void check_design(const Design& d) {
+  const json study = load((std::string("accuracy-") + d.study + ".json").c_str());
+  ASSERT_FALSE(study.is_null()) << d.study << ": the ladder fixture did not run";
+  ASSERT_EQ(study.at("reference").at("detail").get<std::string>().rfind("N = 3200,", 0), 0u) << d.study;
+  for (const char* f : kSmoothFields) {
+    const auto l1 = study["fields"][f]["L1_order"].get<std::vector<double>>();
+    const auto linf = study["fields"][f]["Linf_order"].get<std::vector<double>>();
+    const double min_l1 = d.s_l1 && std::string(f) == "s_xx" ? d.s_min_l1 : d.l1;
+    for (std::size_t k = 0; k < l1.size(); ++k) {
+      EXPECT_GE(l1[k], min_l1) << d.study << ": " << f << " L1 order between levels " << k << " and " << k + 1;
+      EXPECT_GE(linf[k], d.linf) << d.study << ": " << f << " Linf order between levels " << k << " and " << k + 1;
+    }
+  }
+}
+
+TEST(SmoothOrders, ThirdOrderChoicesHoldThirdOrderInEveryField) {
+  // The issue's goal: L1 >= 2.9 and Linf >= 2.5 at every level, rho, u, p and s_xx, with the
+  // cell-width coefficients and the average-rate stress update (the defaults). Measured L1 orders
+  // (N = 50 -> 800): z4 2.97-3.16, liu 2.95-3.10, js 2.95-4.66 (above three at the coarse levels),
+  // z4 with characteristic-s 2.97-3.14, z4 with the HLLCE solver 2.97-3.16; Linf >= 2.88 for all.
+  // liu is the paper's weights: Table 5.1's configuration is third order with the cell-width
+  // coefficients (the uniform ones: below).
+  for (const char* study : {"smooth-z4-3200", "smooth-liu-3200", "smooth-js-3200", "smooth-z4-characteristic-s-3200",
+                            "smooth-hllce-z4-3200"})
+    check_design({study, 2.9, 2.5, nullptr, 0.0});
+}
+
+TEST(SmoothOrders, UniformMeshCoefficientsAreSecondOrderAsDeclared) {
+  // scheme.mesh=uniform (the paper's): third order while the h^3 term dominates, then the O(h^2)
+  // term of the non-uniform Lagrangian mesh. Measured L1 orders 3.1-3.6 to N = 400, then 1.44 (u)
+  // to 2.12 between 400 and 800 (u dips below two where the two terms, of opposite sign, cross;
+  // 1.75 from 800 to 1600). Bounds: L1 1.3 and Linf 1.4, i.e. at least the second-order term's
+  // crossover, and the uniform ones must NOT reach third order at 800 (the mechanism).
+  check_design({"smooth-z4-uniform-3200", 1.3, 1.4, nullptr, 0.0});
+  const json study = load("accuracy-smooth-z4-uniform-3200.json");
+  EXPECT_LT(study["fields"]["u"]["L1_order"].back().get<double>(), 2.5);
+}
+
+TEST(SmoothOrders, TheRateStressUpdateIsThirdOrderInRhoUAndP) {
+  // scheme.stress_update=rate (the paper's (4.15)) drops the volume average's covariance term,
+  // which is O(h^2) and quadratic in the amplitude: rho, u, p as average-rate (L1 >= 2.97), s_xx
+  // measured 3.03-3.21 to N = 800, where the two error terms of s_xx still partly cancel; bounds
+  // 2.9 (rho, u, p) and 1.9 for s_xx (its design order: second).
+  check_design({"smooth-z4-rate-3200", 2.9, 2.5, "s_xx", 1.9});
+}
+
+TEST(SmoothOrders, PrimitiveVariablesAreSecondOrderAsDeclared) {
+  // scheme.variables=primitive: p of a cell is the EOS of its averages, not the average of p (an
+  // O(h^2) difference quadratic in the amplitude), so the component-wise reconstruction of p is
+  // second order asymptotically. Measured L1 orders falling from 2.94 (N = 50 -> 100) to 2.38 (u)
+  // - 2.65 between 400 and 800; Linf >= 2.44. Bounds 2.2 and 2.2.
+  check_design({"smooth-z4-primitive-3200", 2.2, 2.2, nullptr, 0.0});
+}
+
+TEST(SmoothOrders, TheDefaultWeightsAreSecondOrderInL1AsDeclared) {
+  // The default z-squared weights trade smooth accuracy for shock robustness (ep1d list): at a
+  // smooth extremum the Z indicator leaves the ideal weights. Measured L1 orders 1.78-2.50 (N = 50
+  // -> 800), Linf 0.57-2.40 (falling at the extrema). Bounds L1 1.6, Linf 0.4: a regression to first
+  // order in L1 fails.
+  check_design({"smooth-default-3200", 1.6, 0.4, nullptr, 0.0});
+  // The WENO-Z weights (the same three-point indicator, power 1): measured L1 1.68-2.43, Linf
+  // 0.93-2.27. Bounds L1 1.5, Linf 0.7.
+  check_design({"smooth-z-3200", 1.5, 0.7, nullptr, 0.0});
 }
 
 }  // namespace
