@@ -184,7 +184,7 @@ const std::vector<Config>& configs() {
   static const std::vector<Config> c = {
       {"mhllcep weno3", {"scheme.riemann=mhllcep"}},
       {"hllce weno3", {"scheme.riemann=hllce"}},
-      {"mhllcep weno3-liu (paper)", {"scheme.riemann=mhllcep", "scheme.weights=liu"}},
+      {"mhllcep weno3-liu (paper)", {"scheme.riemann=mhllcep", "scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}},
       {"mhllcep weno3-z4", {"scheme.riemann=mhllcep", "scheme.weights=z4"}},
       {"hllce weno3-z4", {"scheme.riemann=hllce", "scheme.weights=z4"}},
       {"mhllcep first-order", {"scheme.riemann=mhllcep", "scheme.reconstruction=first-order", "scheme.time=euler"}},
@@ -237,7 +237,7 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
   };
   const std::vector<FamilyConfig> cfgs = {
       {"default (MHLLCEP, z-squared weights)", {}, true},
-      {"the paper's configuration (MHLLCEP, liu weights)", {"scheme.weights=liu"}, false},
+      {"the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, false},
       {"HLLCE (z-squared weights)", {"scheme.riemann=hllce"}, false},
       {"MHLLCEP, z4 weights", {"scheme.weights=z4"}, false},
   };
@@ -387,6 +387,17 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       {"characteristic, z-squared weights (the default), ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
   };
 
+  // 1b. Every field to N = 1600 against an integer-ratio reference (N = 6400), with the reference's
+  // own error estimated from the two finest levels.
+  const std::vector<std::size_t> smooth_cells{50, 100, 200, 400, 800, 1600};
+  std::vector<AccStudy> smooth = {
+      {"characteristic, liu weights (the paper's weights), cell-width coefficients, average-rate", {acc_file, {"scheme.weights=liu"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+      {"characteristic, z4 weights", {acc_file, {"scheme.weights=z4"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+      {"the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", {acc_file, {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+      {"primitive variables, z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+      {"the default (z-squared weights)", {acc_file, {}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+  };
+
   // 2. Scheme-level studies on the Riemann scenes (vs exact) and Wilkins (vs its reference golden).
   const std::vector<std::string> riemann_scenes{"piston", "impact-elastic", "impact-plastic", "impact-plastic-mirror",
                                                 "wilkins-early"};
@@ -416,6 +427,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   std::mutex profile_mutex;
 
   std::vector<std::function<void()>> jobs;
+  for (auto& a : smooth) jobs.emplace_back([&a] { a.result = run_study(a.spec); });  // the longest first
   for (auto& a : acc) jobs.emplace_back([&a] { a.result = run_study(a.spec); });
   for (std::size_t k = 0; k < studies.size(); ++k) jobs.emplace_back([&, k] { studies[k].result = run_study(specs[k]); });
   for (const auto& scene : profile_scenes)
@@ -428,8 +440,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         profile_runs.emplace(std::make_pair(scene, std::string(solver)), std::move(r));
       });
   progress(std::to_string(jobs.size()) + " independent runs and studies on " + std::to_string(spec.threads) + " threads");
-  // The most expensive first (the N = 8000 accuracy reference), so it does not start last.
-  std::swap(jobs[0], jobs[3]);  // (each job writes its own result: only the start order changes)
+  // The most expensive first (the N = 6400 and N = 8000 accuracy references), so they do not start last.
+  std::swap(jobs[smooth.size()], jobs[smooth.size() + 3]);  // (each job writes its own result: only the start order changes)
   run_parallel(jobs, spec.threads);
 
   // ---- accuracy.md ----
@@ -443,7 +455,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           " configuration, characteristic variables (paper 4.1.1) with the liu weights, is shown too, with ep1d's"
           " four-point weights (`scheme.weights=z4`: third order here, but ringing behind strong plastic shocks:"
           " families.md), and with the default weights (`z-squared`: converged plateaus on every impact, SECOND order"
-          " on this smooth problem, with errors about 100 times z4's at N = 400 — the price of the families).\n\n";
+          " on this smooth problem, with errors 100-200 times z4's at N = 400-800 — the price of the families). All"
+          " with the default cell-width coefficients and average-rate stress update (solver/CONVENTIONS.md); the"
+          " paper's scheme as printed is in the section below.\n\n";
     const double paper_l1[2][4] = {{7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7}, {8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6}};
     const double paper_linf[2][4] = {{3.34e-4, 3.47e-5, 6.85e-6, 1.33e-6}, {3.55e-3, 3.68e-4, 7.27e-5, 1.42e-5}};
     const Field fields[2] = {Field::rho, Field::s_xx};
@@ -472,7 +486,34 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       md << "\n";
     }
     md << "![convergence](accuracy.png)\n\nThe dashed line is a third-order guide. The paper's orders are computed"
-          " from its printed errors.\n";
+          " from its printed errors.\n\n";
+    md << "# Every field to N = 1600\n\nρ, u, p and s_xx against the same scheme at N = 6400 (an integer ratio, 4 from"
+          " the finest level). The reference's own error is estimated from the two finest levels as"
+          " e(1600) / 4^p, p their observed L1 order (Richardson): the share of the finest level's error that is the"
+          " reference's. solver/CONVENTIONS.md explains the cell-width coefficients and the average-rate stress"
+          " update; `ep1d list` states each choice's order on this problem.\n\n";
+    for (const auto& a : smooth) {
+      md << "## " << a.label << "\n\n| field | N | L1 | L1 order | L∞ | L∞ order |\n|---|---:|---:|---:|---:|---:|\n";
+      std::string ref_note;
+      for (Field f : {Field::rho, Field::u, Field::p, Field::s_xx}) {
+        const auto& fe = a.result.fields[static_cast<std::size_t>(f)];
+        std::vector<double> l1, linf;
+        for (const auto& n : fe.norms) {
+          l1.push_back(n.L1);
+          linf.push_back(n.Linf);
+        }
+        const auto o1 = pairwise_orders(l1, a.result.h), oi = pairwise_orders(linf, a.result.h);
+        for (std::size_t k = 0; k < l1.size(); ++k)
+          md << "| " << (k == 0 ? name_of(f) : "") << " | " << a.result.cells[k] << " | " << sci(l1[k]) << " | "
+             << (k ? fix(o1[k - 1]) : "—") << " | " << sci(linf[k]) << " | " << (k ? fix(oi[k - 1]) : "—") << " |\n";
+        if (!o1.empty() && o1.back() > 0.0) {
+          const double share = std::pow(double(a.spec.reference_cells) / double(a.result.cells.back()), -o1.back());
+          ref_note += std::string(ref_note.empty() ? "" : ", ") + std::string(name_of(f)) + " " + sci(share * l1.back()) + " (" +
+                      fix(100.0 * share, 1) + " %)";
+        }
+      }
+      md << "\nReference error estimate at N = 1600 (L1): " << ref_note << ".\n\n";
+    }
     write(out / "accuracy.md", md.str());
     io::OrderedJson plot{{"kind", "convergence"}, {"title", "Table 5.1: L1 errors (paper normalisation)"},
                          {"fields", {"rho", "s_xx"}}, {"norm", "L1"}, {"guide_order", 3}, {"studies", io::OrderedJson::array()}};
