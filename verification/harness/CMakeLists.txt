@@ -28,17 +28,18 @@ ep1d_accuracy_ladder(characteristic-z4-2000 2000 "convergence" 300 --set scheme.
 ep1d_accuracy_ladder(characteristic-liu-relative-2000 2000 "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
 # Every named choice at its design order on the smooth scene (MHLLCEP, characteristic variables and
 # the defaults unless named): ladders N = 50 ... 800 against N = 3200 (an integer ratio, 4 from the
-# finest level: at third order the reference's own error is 1/64 of the finest level's).
-ep1d_accuracy_ladder(smooth-z4-3200 3200 "convergence" 600 --set scheme.weights=z4)
-ep1d_accuracy_ladder(smooth-liu-3200 3200 "convergence" 600 --set scheme.weights=liu)
-ep1d_accuracy_ladder(smooth-js-3200 3200 "convergence" 600 --set scheme.weights=js)
-ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 3200 "convergence" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
-ep1d_accuracy_ladder(smooth-z4-primitive-3200 3200 "convergence" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
-ep1d_accuracy_ladder(smooth-z4-uniform-3200 3200 "convergence" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
-ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
-ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence" 600)
-ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence" 600 --set scheme.weights=z)
-ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
+# finest level: at third order the reference's own error is 1/64 of the finest level's). Slow tier
+# (about 30 s each here, minutes under the sanitizers of the checked preset).
+ep1d_accuracy_ladder(smooth-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4)
+ep1d_accuracy_ladder(smooth-liu-3200 3200 "convergence;slow" 600 --set scheme.weights=liu)
+ep1d_accuracy_ladder(smooth-js-3200 3200 "convergence;slow" 600 --set scheme.weights=js)
+ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
+ep1d_accuracy_ladder(smooth-z4-primitive-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
+ep1d_accuracy_ladder(smooth-z4-uniform-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
+ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
+ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence;slow" 600)
+ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence;slow" 600 --set scheme.weights=z)
+ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
 set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
     accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200 accuracy_smooth-z4-uniform-3200
@@ -54,7 +55,12 @@ target_compile_definitions(ep1d_table51_tests PRIVATE EP1D_STUDIES_DIR="${EP1D_S
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
   "if(DEFINED ep1d_table51_tests_TESTS)\n"
-  "  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000;accuracy_characteristic-z4-2000;${EP1D_SMOOTH_FIXTURES}\")\n"
+  "  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000;accuracy_characteristic-z4-2000\")\n"
+  "  foreach(t IN LISTS ep1d_table51_tests_TESTS)\n"
+  "    if(t MATCHES \"^SmoothOrders\\\\.\")\n"
+  "      set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED \"${EP1D_SMOOTH_FIXTURES}\" LABELS \"convergence;slow\")\n"
+  "    endif()\n"
+  "  endforeach()\n"
   "  set_tests_properties(Table51.ThirdOrderAgainstAFinerReference PROPERTIES\n"
   "    FIXTURES_REQUIRED \"accuracy_primitive-8000\" LABELS \"convergence;slow\")\n"
   "  set_tests_properties(Table51.CharacteristicLiuRelativeKeepsItsMeasuredOrders PROPERTIES\n"
