@@ -35,6 +35,7 @@ ep1d_accuracy_ladder(smooth-liu-3200 3200 "convergence;slow" 600 --set scheme.we
 ep1d_accuracy_ladder(smooth-js-3200 3200 "convergence;slow" 600 --set scheme.weights=js)
 ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
 ep1d_accuracy_ladder(smooth-z4-primitive-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
+ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos)
 ep1d_accuracy_ladder(smooth-z4-uniform-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
 ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
 ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence;slow" 600)
@@ -42,7 +43,8 @@ ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence;slow" 600 --set scheme.weig
 ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
 set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
-    accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200 accuracy_smooth-z4-uniform-3200
+    accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200
+    accuracy_smooth-z4-primitive-eos-3200 accuracy_smooth-z4-uniform-3200
     accuracy_smooth-z4-rate-3200 accuracy_smooth-default-3200)
 list(JOIN EP1D_SMOOTH_FIXTURES ";" EP1D_SMOOTH_FIXTURES)
 

@@ -71,7 +71,9 @@ TEST(Plateau, TheExactSolutionHasZeroErrorAndAPlantedDeviationIsMeasuredInItsReg
     const PlateauError e = measure_plateau(r, scales, f.ref, f.exact, f.scene.t_end);
     EXPECT_GT(e.cells, 0u) << "region " << r.index;
     EXPECT_EQ(e.worst(), 0.0) << "region " << r.index;
-    if (r.plastic) EXPECT_NEAR(*e.yield_deficit, 0.0, 1e-12) << "region " << r.index;  // |s| / s_y to its rounding
+    if (r.plastic) {
+      EXPECT_NEAR(*e.yield_deficit, 0.0, 1e-12) << "region " << r.index;  // |s| / s_y to its rounding
+    }
   }
   // Plant: the copper star state (region 2) unloaded by 1 % of the yield value in one cell at the
   // region's centre, its velocity off by 1e-3 of the velocity scale.

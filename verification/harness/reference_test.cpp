@@ -61,7 +61,9 @@ TEST(Reference, NonIntegerRatioProjectionIsThirdOrder) {
     double err = 0.0;
     for (std::size_t i = 0; i < nc; ++i)
       err = std::max(err, std::abs(proj[Field::u][i] - coarse[Field::u][i]) + std::abs(proj[Field::rho][i] - coarse[Field::rho][i]));
-    if (prev > 0.0) EXPECT_GT(std::log2(prev / err), 2.7) << "nc=" << nc;
+    if (prev > 0.0) {
+      EXPECT_GT(std::log2(prev / err), 2.7) << "nc=" << nc;
+    }
     prev = err;
   }
 }

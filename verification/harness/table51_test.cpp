@@ -63,10 +63,12 @@ void check_orders(const json& study, std::size_t up_to_n, double min_l1, double 
 TEST(Table51, ThirdOrderAgainstTheN2000Reference) {
   const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null()) << "the ladder fixture did not run";
-  // The paper's levels N = 50 ... 400: L1 >= 2.8 (the paper: 2.97, 2.81, 2.63; measured 2.84, 2.99,
-  // 2.82 for rho and s_xx), Linf >= 2.0 (the paper's Linf orders fall to 2.33; measured 2.15-2.50).
-  // Primitive variables are second order asymptotically (SmoothOrders below): p of a cell is the
-  // EOS of its averages, not the average of p.
+  // The paper's levels N = 50 ... 400: L1 >= 2.8 (the paper: 2.97, 2.81, 2.63; measured 2.87, 3.03,
+  // 2.91 for rho and s_xx), Linf >= 2.0 (the paper's Linf orders fall to 2.33; measured 2.14-2.49).
+  // The Linf orders and the L1 order 2.74 from 400 to 800 against N = 8000 are liu's: its absolute
+  // eps = 1e-6 is negligible against primitive fields of these scales (p ~ 1e12 Pa), so the weights
+  // leave their ideal values near the extrema; z4 in primitive variables holds L1 >= 2.93 and
+  // Linf >= 2.79 to N = 800 (SmoothOrders below).
   check_orders(study, 400, 2.8, 2.0);
 }
 
@@ -83,8 +85,8 @@ TEST(Table51, ErrorsAtN400AreNoLargerThanThePapers) {
 
 // The ladders' N = 800 level is not asserted against N = 2000: 2000 / 800 is not an integer, and
 // the mass projection of the fine cells cut by a coarse face (a parabola per fine cell) is second
-// order, which the scheme's third order now reaches: s_xx's 400 -> 800 order is 0.44 against N =
-// 2000 and 2.52 against N = 8000 (primitive variables). N = 800 is held against integer-ratio
+// order, which the scheme's third order now reaches: s_xx's 400 -> 800 order is 0.30 against N =
+// 2000 and 2.74 against N = 8000 (primitive variables, liu). N = 800 is held against integer-ratio
 // references by SmoothOrders (below).
 
 TEST(Table51, CharacteristicVariablesHoldTheTable) {
@@ -175,11 +177,12 @@ TEST(SmoothOrders, ThirdOrderChoicesHoldThirdOrderInEveryField) {
   // The goal: L1 >= 2.9 and Linf >= 2.5 at every level, rho, u, p and s_xx, with the
   // cell-width coefficients and the average-rate stress update (the defaults). Measured L1 orders
   // (N = 50 -> 800): z4 2.97-3.16, liu 2.95-3.10, js 2.95-4.66 (above three at the coarse levels),
-  // z4 with characteristic-s 2.97-3.14, z4 with the HLLCE solver 2.97-3.16; Linf >= 2.88 for all.
-  // liu is the paper's weights: Table 5.1's configuration is third order with the cell-width
-  // coefficients (the uniform ones: below).
+  // z4 with characteristic-s 2.97-3.14, z4 with the HLLCE solver 2.97-3.16, z4 in primitive
+  // variables (p of a cell the average of p, Step 1b) 2.93-3.03; Linf >= 2.79 for all (primitive's
+  // u, 50 -> 100; the others >= 2.88). liu is the paper's weights: Table 5.1's configuration is
+  // third order with the cell-width coefficients (the uniform ones: below).
   for (const char* study : {"smooth-z4-3200", "smooth-liu-3200", "smooth-js-3200", "smooth-z4-characteristic-s-3200",
-                            "smooth-hllce-z4-3200"})
+                            "smooth-hllce-z4-3200", "smooth-z4-primitive-3200"})
     check_design({study, 2.9, 2.5, nullptr, 0.0});
 }
 
@@ -202,12 +205,15 @@ TEST(SmoothOrders, TheRateStressUpdateIsThirdOrderInRhoUAndP) {
   check_design({"smooth-z4-rate-3200", 2.9, 2.5, "s_xx", 1.9});
 }
 
-TEST(SmoothOrders, PrimitiveVariablesAreSecondOrderAsDeclared) {
-  // scheme.variables=primitive: p of a cell is the EOS of its averages, not the average of p (an
+TEST(SmoothOrders, PrimitiveVariablesWithTheEosOfTheAveragesAreSecondOrderAsDeclared) {
+  // scheme.variables=primitive-eos: p of a cell is the EOS of its averages, not the average of p (an
   // O(h^2) difference quadratic in the amplitude), so the component-wise reconstruction of p is
   // second order asymptotically. Measured L1 orders falling from 2.94 (N = 50 -> 100) to 2.38 (u)
-  // - 2.65 between 400 and 800; Linf >= 2.44. Bounds 2.2 and 2.2.
-  check_design({"smooth-z4-primitive-3200", 2.2, 2.2, nullptr, 0.0});
+  // - 2.65 between 400 and 800; Linf >= 2.44. Bounds 2.2 and 2.2, and u's last order must stay
+  // below 2.6 (the mechanism: primitive, which differs only in p, is 3.01 there).
+  check_design({"smooth-z4-primitive-eos-3200", 2.2, 2.2, nullptr, 0.0});
+  const json study = load("accuracy-smooth-z4-primitive-eos-3200.json");
+  EXPECT_LT(study["fields"]["u"]["L1_order"].back().get<double>(), 2.6);
 }
 
 TEST(SmoothOrders, TheDefaultWeightsAreSecondOrderInL1AsDeclared) {

@@ -1,6 +1,6 @@
 # The Lagrangian scheme and the paper's scenes (issue 4).
 ep1d_add_gtest(ep1d_scheme_tests
-  SOURCES reconstruction_test.cpp conservation_test.cpp symmetry_test.cpp
+  SOURCES reconstruction_test.cpp lagrangian_test.cpp conservation_test.cpp symmetry_test.cpp
   LABELS scheme)
 # Scene files, and the scheme against the exact solver: the N = 400 bounds, the free-surface
 # release and the star states on both sides of every material interface (fast); the N = 100 ... 800

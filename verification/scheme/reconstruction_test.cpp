@@ -475,7 +475,9 @@ void check_basis_matches_matrices(const Medium<E>& m, const State& w, std::mt199
     const Vec4 wm = es.left * dq;
     const Vec4 wscale = es.left.cwiseAbs() * dq.cwiseAbs();
     for (int f = 0; f < 4; ++f)
-      if (!(fluid && f == 1)) EXPECT_NEAR(wc[f], wm[f], 64 * test::kEps * wscale[f]) << what << " L, field " << f;
+      if (!(fluid && f == 1)) {
+        EXPECT_NEAR(wc[f], wm[f], 64 * test::kEps * wscale[f]) << what << " L, field " << f;
+      }
     const Arr4 back = b.from_characteristic(wm.array());
     const Vec4 qm = es.right * wm;
     const Vec4 qscale = es.right.cwiseAbs() * wm.cwiseAbs();

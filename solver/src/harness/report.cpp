@@ -380,22 +380,23 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     StudyResult result;
   };
   std::vector<AccStudy> acc = {
-      {"primitive, liu weights, ref N=2000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
-      {"characteristic, liu weights (the paper's configuration), ref N=2000", {acc_file, {"scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
-      {"characteristic, z4 weights, ref N=2000", {acc_file, {"scheme.weights=z4"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
-      {"primitive, liu weights, ref N=8000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1}, {}},
-      {"characteristic, z-squared weights (the default), ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1}, {}},
+      {"primitive, liu weights, ref N=2000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
+      {"characteristic, liu weights (the paper's configuration), ref N=2000", {acc_file, {"scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
+      {"characteristic, z4 weights, ref N=2000", {acc_file, {"scheme.weights=z4"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
+      {"primitive, liu weights, ref N=8000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1, {}}, {}},
+      {"characteristic, z-squared weights (the default), ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
   };
 
   // 1b. Every field to N = 1600 against an integer-ratio reference (N = 6400), with the reference's
   // own error estimated from the two finest levels.
   const std::vector<std::size_t> smooth_cells{50, 100, 200, 400, 800, 1600};
   std::vector<AccStudy> smooth = {
-      {"characteristic, liu weights (the paper's weights), cell-width coefficients, average-rate", {acc_file, {"scheme.weights=liu"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
-      {"characteristic, z4 weights", {acc_file, {"scheme.weights=z4"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
-      {"the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", {acc_file, {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
-      {"primitive variables, z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
-      {"the default (z-squared weights)", {acc_file, {}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1}, {}},
+      {"characteristic, liu weights (the paper's weights), cell-width coefficients, average-rate", {acc_file, {"scheme.weights=liu"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      {"characteristic, z4 weights", {acc_file, {"scheme.weights=z4"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      {"the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", {acc_file, {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      {"primitive variables (p of a cell the average of p), z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      {"primitive-eos (p of a cell the EOS of its averages), z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive-eos"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      {"the default (z-squared weights)", {acc_file, {}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
   };
 
   // 2. Scheme-level studies on the Riemann scenes (vs exact) and Wilkins (vs its reference golden).
@@ -407,14 +408,14 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   for (const auto& scene : riemann_scenes)
     for (const auto& c : configs()) {
       studies.push_back({scene, c.label, {}});
-      specs.push_back({(fs::path(spec.scenes_dir) / (scene + ".json")).string(), c.sets, ladder, ReferenceKind::exact, 0, {}, Normalisation::absolute, 1});
+      specs.push_back({(fs::path(spec.scenes_dir) / (scene + ".json")).string(), c.sets, ladder, ReferenceKind::exact, 0, {}, Normalisation::absolute, 1, {}});
     }
   const std::string wilkins_ref = (fs::path(spec.golden_dir) / "wilkins" / "reference.json").string();
   const bool have_wilkins_ref = fs::exists(wilkins_ref);
   if (have_wilkins_ref)
     for (const auto& c : configs()) {
       studies.push_back({"wilkins", c.label, {}});
-      specs.push_back({(fs::path(spec.scenes_dir) / "wilkins.json").string(), c.sets, ladder, ReferenceKind::file, 0, wilkins_ref, Normalisation::absolute, 1});
+      specs.push_back({(fs::path(spec.scenes_dir) / "wilkins.json").string(), c.sets, ladder, ReferenceKind::file, 0, wilkins_ref, Normalisation::absolute, 1, {}});
     }
 
   // 3. Profiles at N = 400 for both solvers (WENO3), every scene.

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "ep1d/core/inline.hpp"
 #include "ep1d/core/error.hpp"
@@ -46,7 +47,10 @@ void with_reconstruction(const Options& o, F&& f) {
   };
   const auto by_variables = [&]<WenoMesh M>() {
     switch (o.variables) {
-      case ReconVariables::primitive: return by_weights.template operator()<ReconVariables::primitive, M>();
+      // primitive and primitive-eos reconstruct alike; they differ in the cells' p (Step 1b), a pass
+      // before the reconstruction.
+      case ReconVariables::primitive:
+      case ReconVariables::primitive_eos: return by_weights.template operator()<ReconVariables::primitive, M>();
       case ReconVariables::characteristic_s: return by_weights.template operator()<ReconVariables::characteristic_s, M>();
       case ReconVariables::characteristic: break;
     }
@@ -73,6 +77,69 @@ struct LagrangianScheme::Impl {
       S.p_[i] = pressure(m.eos, rho, e);
       S.rho_energy_[i] = mesh.energy[i] / dx;
     }
+  }
+
+  // ---- Step 1b (scheme.variables=primitive): p of a cell as the cell average of p -------------------
+  /// Step 1 gives p(rho_i, e_i), the EOS of the cell's averages; the volume average of p over the
+  /// cell differs from it by (1/2) tr(H_P cov(Q)) = O(dx^2) (H_P the Hessian of p(Q) in the
+  /// conserved variables Q = (rho, rho u, rho E), cov(Q) = dx^2/12 Q_x Q_x^T), and reconstructing the
+  /// former as if it were the latter caps the scheme at second order (CONVENTIONS.md, "What a cell
+  /// value means"). The two-point rule along the cell's linear profile of Q,
+  ///   p_i = (p(Q_i + d) + p(Q_i - d)) / 2,   d = dx_i Q_x / sqrt(12),
+  /// is that average to O(dx^4) (the odd terms cancel and the profile's third moment is O(dx^4)).
+  /// Q_x is the monotonised-central slope of the neighbours' averages, minmod(central, 2 left,
+  /// 2 right) per component: the central difference on smooth data (its O(dx^2) error moves p_i by
+  /// O(dx^4)), zero at extrema (where Q_x = O(dx), an O(dx^4) change), and inside the neighbours'
+  /// range across a shock. The neighbours outside a segment are its ghosts (4.17)-(4.18). Writes the
+  /// change of each cell's p into dp_; apply_average_pressures adds it once every segment is done
+  /// (a ghost reads its neighbour segment's p).
+  template <LinearEos E>
+  static void average_pressures(LagrangianScheme& S, const Medium<E>& m, const Segment& seg) {
+    const Mesh& mesh = S.mesh_;
+    const auto q_real = [&](std::size_t k) {
+      Eigen::Array3d q;
+      q << S.rho_[k], S.rho_[k] * S.u_[k], S.rho_energy_[k];
+      return q;
+    };
+    const auto q_ghost = [&](bool left) {
+      const Vec4 q = conserved(m, segment_ghost(S, m, seg, left));
+      return Eigen::Array3d(q[0], q[1], q[2]);
+    };
+    const auto p_of = [&](const Eigen::Array3d& q) {
+      const double u = q[1] / q[0];
+      return pressure(m.eos, q[0], q[2] / q[0] - 0.5 * u * u);
+    };
+    const auto mc = [](double c, double l, double r) {
+      if (l * r <= 0.0) return 0.0;
+      const double a = std::min({std::abs(c), 2.0 * std::abs(l), 2.0 * std::abs(r)});
+      return l > 0.0 ? a : -a;
+    };
+    const Extent ghost_l = ghost_extent(S, seg, true), ghost_r = ghost_extent(S, seg, false);
+    Eigen::Array3d qm = q_ghost(true), q0 = q_real(seg.begin);
+    double hm = ghost_l.width, h0 = mesh.x[seg.begin + 1] - mesh.x[seg.begin];
+    for (std::size_t i = seg.begin; i < seg.end; ++i) {
+      const bool last = i + 1 == seg.end;
+      const Eigen::Array3d qp = last ? q_ghost(false) : q_real(i + 1);
+      const double hp = last ? ghost_r.width : mesh.x[i + 2] - mesh.x[i + 1];
+      const double a = 0.5 * (hm + h0), b = 0.5 * (h0 + hp);
+      Eigen::Array3d d;
+      for (int k = 0; k < 3; ++k)
+        d[k] = mc((qp[k] - qm[k]) / (a + b), (q0[k] - qm[k]) / a, (qp[k] - q0[k]) / b) * h0 / std::sqrt(12.0);
+      const Eigen::Array3d lo = q0 - d, hi = q0 + d;
+      double dp = 0.0;
+      if (lo[0] > 0.0 && hi[0] > 0.0) {
+        dp = 0.5 * (p_of(lo) + p_of(hi)) - S.p_[i];
+        if (!std::isfinite(dp)) dp = 0.0;
+      }
+      S.dp_[i] = dp;
+      qm = q0;
+      q0 = qp;
+      hm = h0;
+      h0 = hp;
+    }
+  }
+  static void apply_average_pressures(LagrangianScheme& S) noexcept {
+    for (std::size_t i = 0; i < S.p_.size(); ++i) S.p_[i] += S.dp_[i];
   }
 
   [[nodiscard]] static State cell(const LagrangianScheme& S, std::size_t i) noexcept {
@@ -472,6 +539,13 @@ struct LagrangianScheme::Impl {
     // Steps 1-2 per segment; one EOS dispatch per segment.
     for (const Segment& seg : segs)
       with_medium(S.materials_[seg.material], [&](const auto& m) { primitives(S, m, seg); });
+    if constexpr (!std::is_same_v<Recon, FirstOrderTag>) {
+      if (S.options_.variables == ReconVariables::primitive) {
+        for (const Segment& seg : segs)
+          with_medium(S.materials_[seg.material], [&](const auto& m) { average_pressures(S, m, seg); });
+        apply_average_pressures(S);
+      }
+    }
     for (const Segment& seg : segs)
       with_medium(S.materials_[seg.material], [&](const auto& m) { reconstruct(S, m, seg, recon); });
     solve_nodes(S, solver, ws);
@@ -632,6 +706,7 @@ LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, B
   u_.resize(n);
   p_.resize(n);
   rho_energy_.resize(n);
+  dp_.assign(n, 0.0);
   face_left_.resize(n + 1);
   face_right_.resize(n + 1);
   u_star_.assign(n + 1, 0.0);

@@ -57,7 +57,7 @@ enum class WenoWeights { js, z, liu, liu_relative, z4, z_squared };
 inline constexpr std::array<Choice<WenoWeights>, 6> kWenoWeights{{
     {"js", WenoWeights::js, "Jiang-Shu: alpha_k = d_k/(eps + beta_k)^2, eps = 1e-6"},
     {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40; SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.7-2.4, Linf down to 0.9 at the extrema)"},
-    {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13]; the paper's configuration): third order on smooth data; converges to wrong elastic precursors (eps absolute against characteristic amplitudes ~1e-3)"},
+    {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13]; the paper's configuration): third order on smooth data in characteristic variables (in primitive ones eps is negligible against p ~ 1e12 Pa and the weights leave their ideal values at extrema: Linf orders ~2.1 on the accuracy scene); converges to wrong elastic precursors (eps absolute against characteristic amplitudes ~1e-3)"},
     {"liu-relative", WenoWeights::liu_relative, "liu indicators with eps = 1e-6 (q0^2 + q1^2): scale-invariant (weights from the data's shape only); second order at face-centred extrema of smooth data"},
     {"z4", WenoWeights::z4, "ep1d's four-point weights: WENO-Z form, power 2, tau = squared third difference of the 4 cells about the face, floor 1e-2 of their squared differences (scale-invariant; third order at critical points)"},
     {"z-squared", WenoWeights::z_squared, "z4's form and floor with the WENO3-Z tau = |beta0 - beta1|: no ringing behind strong plastic shocks (yield deficit 2e-3 where z4 leaves 0.45); SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.8-2.5, Linf down to 0.6 at the extrema)"},
@@ -65,11 +65,12 @@ inline constexpr std::array<Choice<WenoWeights>, 6> kWenoWeights{{
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
 
-enum class ReconVariables { characteristic, characteristic_s, primitive };
-inline constexpr std::array<Choice<ReconVariables>, 3> kReconVariables{{
+enum class ReconVariables { characteristic, characteristic_s, primitive, primitive_eos };
+inline constexpr std::array<Choice<ReconVariables>, 4> kReconVariables{{
     {"characteristic", ReconVariables::characteristic, "paper 4.1.1: project onto the eigenvectors of J (3.3) of cell i"},
     {"characteristic-s", ReconVariables::characteristic_s, "as characteristic for (rho, rho u, rho E); s_xx component-wise (a stencil at the yield surface keeps its faces there)"},
-    {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx); SECOND order on smooth data: p of a cell is the EOS of its averages, not their average (accuracy scene L1 orders 2.9 at N = 100, 2.4-2.65 at 800)"},
+    {"primitive", ReconVariables::primitive, "component-wise in (rho, u, p, s_xx); p of a cell is the volume average of p over its conserved variables' limited linear profile (two-point rule; CONVENTIONS.md, \"What a cell value means\"): third order on smooth data"},
+    {"primitive-eos", ReconVariables::primitive_eos, "as primitive, with p of a cell the EOS of its averages (the straightforward implementation): SECOND order on smooth data, O(dx^2) off the average of p"},
 }};
 constexpr std::span<const Choice<ReconVariables>> choices(ReconVariables) noexcept { return kReconVariables; }
 constexpr std::string_view choice_kind(ReconVariables) noexcept { return "reconstruction variables"; }

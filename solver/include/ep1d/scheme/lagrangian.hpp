@@ -132,6 +132,7 @@ class LagrangianScheme {
   BoundaryWork work_, work0_;
   // Per-cell primitive work arrays.
   std::vector<double> rho_, u_, p_, rho_energy_;  // rho_energy_: rho E (total energy per volume)
+  std::vector<double> dp_;  // primitive variables: cell average of p minus the EOS of the averages
   // Face states: face_left_[f] is the state just left of node f (from cell f-1), face_right_[f]
   // just right of it (from cell f).
   std::vector<State> face_left_, face_right_;
