@@ -11,12 +11,15 @@ ep1d_add_gtest(ep1d_harness_tests
 set(EP1D_STUDIES_DIR ${CMAKE_BINARY_DIR}/studies)
 file(MAKE_DIRECTORY ${EP1D_STUDIES_DIR})
 set(EP1D_LADDER 50,100,200,400,800)
-function(ep1d_accuracy_ladder name reference_cells labels timeout)
+function(ep1d_accuracy_ladder_on name cells reference_cells labels timeout)
   ep1d_add_cli_test(convergence.accuracy.${name}
-    COMMAND converge verification/scenes/accuracy.json --cells ${EP1D_LADDER} --reference-cells ${reference_cells}
+    COMMAND converge verification/scenes/accuracy.json --cells ${cells} --reference-cells ${reference_cells}
             ${ARGN} --out ${EP1D_STUDIES_DIR}/accuracy-${name}.json
     LABELS ${labels} TIMEOUT ${timeout})
   set_tests_properties(convergence.accuracy.${name} PROPERTIES FIXTURES_SETUP accuracy_${name})
+endfunction()
+function(ep1d_accuracy_ladder name reference_cells labels timeout)
+  ep1d_accuracy_ladder_on(${name} ${EP1D_LADDER} ${reference_cells} "${labels}" ${timeout} ${ARGN})
 endfunction()
 ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
 ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
@@ -41,7 +44,14 @@ ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence;slow" 600 --set schem
 ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence;slow" 600)
 ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence;slow" 600 --set scheme.weights=z)
 ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
-set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200
+ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
+ep1d_accuracy_ladder(smooth-first-order-3200 3200 "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
+# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: a
+# shorter ladder, N = 50, 100, 200 against N = 800 (the same ratio 4; about 3.5 min each).
+ep1d_accuracy_ladder_on(smooth-z4-exact-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact)
+ep1d_accuracy_ladder_on(smooth-z4-exact-shock-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock)
+set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 accuracy_smooth-z4-plastic-aware-3200
+    accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-800 accuracy_smooth-z4-exact-shock-800
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
     accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200
     accuracy_smooth-z4-primitive-eos-3200 accuracy_smooth-z4-uniform-3200

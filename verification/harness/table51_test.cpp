@@ -147,7 +147,9 @@ TEST(Table51, ThirdOrderAgainstAFinerReference) {
 // ---- Every named choice at its design order on the smooth scene ---------------------------------
 // Ladders N = 50 ... 800 against the same scheme at N = 3200 (CMakeLists.txt: an integer ratio, 4
 // from the finest level, so that at third order the reference's own error is ~1/64 of the finest
-// level's and shifts its order by < 0.02). Every field the issue names: rho, u, p, s_xx.
+// level's and shifts its order by < 0.02); the exact solver's choices N = 50 ... 200 against 800.
+// Every field: rho, u, p, s_xx. Every choice of `ep1d list` is held here or by Table51 above
+// (liu-relative), except scheme.time=euler with WENO3, which the scheme refuses (options_conflict).
 
 constexpr const char* kSmoothFields[] = {"rho", "u", "p", "s_xx"};
 
@@ -161,7 +163,10 @@ struct Design {
 void check_design(const Design& d) {
   const json study = load((std::string("accuracy-") + d.study + ".json").c_str());
   ASSERT_FALSE(study.is_null()) << d.study << ": the ladder fixture did not run";
-  ASSERT_EQ(study.at("reference").at("detail").get<std::string>().rfind("N = 3200,", 0), 0u) << d.study;
+  // The reference: the same scheme at four times the finest level (an integer ratio).
+  const std::size_t finest = study.at("cells").back().get<std::size_t>();
+  ASSERT_EQ(study.at("reference").at("detail").get<std::string>().rfind("N = " + std::to_string(4 * finest) + ",", 0), 0u)
+      << d.study;
   for (const char* f : kSmoothFields) {
     const auto l1 = study["fields"][f]["L1_order"].get<std::vector<double>>();
     const auto linf = study["fields"][f]["Linf_order"].get<std::vector<double>>();
@@ -184,6 +189,24 @@ TEST(SmoothOrders, ThirdOrderChoicesHoldThirdOrderInEveryField) {
   for (const char* study : {"smooth-z4-3200", "smooth-liu-3200", "smooth-js-3200", "smooth-z4-characteristic-s-3200",
                             "smooth-hllce-z4-3200", "smooth-z4-primitive-3200"})
     check_design({study, 2.9, 2.5, nullptr, 0.0});
+}
+
+TEST(SmoothOrders, EveryWaveSpeedStrategyAndTheExactSolverKeepThirdOrder) {
+  // On smooth data the two face states of a node differ by O(h^3), so the solver and its wave-speed
+  // estimate change the dissipation at that order only. Measured L1 orders (z4): plastic-aware
+  // 2.97-3.16 (N = 50 -> 800, as paper: nothing yields here); riemann=exact and
+  // wave_speeds=exact-shock 2.99-3.16 (N = 50 -> 200), Linf >= 2.98. Bounds: L1 2.9 and Linf 2.5,
+  // as for the third-order choices above.
+  for (const char* study : {"smooth-z4-plastic-aware-3200", "smooth-z4-exact-800", "smooth-z4-exact-shock-800"})
+    check_design({study, 2.9, 2.5, nullptr, 0.0});
+}
+
+TEST(SmoothOrders, TheFirstOrderSchemeIsFirstOrder) {
+  // scheme.reconstruction=first-order with scheme.time=euler (Godunov): measured L1 orders 0.88-1.20,
+  // Linf 0.85-1.20 (N = 50 -> 800). Against a reference of the same first-order scheme at only 4 x
+  // the finest level the last order reads high: e_800 - e_3200 = 3/4 e_800 against 7/8 e_400 (1.22
+  // for an exactly first-order error). Bounds 0.8 (L1 and Linf): the design order less 0.2.
+  check_design({"smooth-first-order-3200", 0.8, 0.8, nullptr, 0.0});
 }
 
 TEST(SmoothOrders, UniformMeshCoefficientsAreSecondOrderAsDeclared) {

@@ -119,6 +119,8 @@ const std::vector<BadCase>& cases() {
       {"unknown_reconstruction", set("/scheme/reconstruction", "weno5"), "scheme.reconstruction", "expected \"first-order\" or \"weno3\""},
       {"unknown_wave_speeds", set("/scheme/wave_speeds", "davis"), "scheme.wave_speeds", "expected"},
       {"unknown_time", set("/scheme/time", "rk4"), "scheme.time", "expected"},
+      // A combination the scheme refuses (options_conflict): forward Euler with WENO3 is unstable.
+      {"euler_with_weno3", set("/scheme/time", "euler"), "scheme.time", "euler needs scheme.reconstruction=first-order"},
       {"unknown_boundary", set("/boundaries/left/type", "open"), "boundaries.left.type", "expected \"periodic\""},
       {"unknown_eos", set("/materials/cu/eos/type", "tillotson"), "materials.cu.eos.type", "expected \"mie-gruneisen\""},
       {"unknown_builtin_material", set("/materials/cu", "unobtainium"), "materials.cu", "built-in materials are"},

@@ -102,13 +102,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"toro-1", {}, {1.972e-03, 3.457e-03, 1.799e-03, kNA, 1.799e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
         // Toro 2 (the 123 problem): with characteristic WENO3 some reconstructed face states of the
         // near-vacuum centre have c^2 <= 0; those nodes fall back to the cell averages
-        // (retry_node_first_order in scheme/lagrangian.cpp). Before that fallback the default run
-        // stopped at step 3; with primitive variables it always ran.
+        // (retry_node_first_order in scheme/lagrangian.cpp).
         Case{"toro-2", {}, {3.645e-03, 1.741e-02, 3.972e-03, kNA, 3.972e-03}, {0.0024, 0.0000, 0.0000, kNA, 0.0000}},
         Case{"toro-2", {"scheme.variables=primitive"}, {3.108e-03, 1.258e-02, 5.366e-03, kNA, 5.366e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
         Case{"toro-3", {}, {8.104e-04, 2.496e-03, 1.046e-03, kNA, 1.046e-03}, {0.0098, 0.0019, 0.0000, kNA, 0.0000}},
         Case{"toro-4", {}, {9.017e-04, 2.554e-03, 1.087e-03, kNA, 1.087e-03}, {0.0088, 0.0030, 0.0000, kNA, 0.0000}},
-        // Toro 5: the density overshoots by 17 % at the contact (the Lagrangian scheme's start-up error of
+        // Toro 5: the density overshoots by 16.6 % at the contact (the Lagrangian scheme's start-up error of
         // two colliding shocks; 8 % with the liu weights, the only hard scene the z-squared weights make worse).
         Case{"toro-5", {}, {2.926e-03, 1.905e-03, 2.085e-03, kNA, 2.085e-03}, {0.1661, 0.0000, 0.0118, kNA, 0.0118}},
         // Extreme impedance ratio (~3000): ideal gas against copper. The velocity jump is small (the

@@ -65,6 +65,10 @@ Options parse_scheme_options(const Json& j, const std::string& path) {
     o.cfl = *cfl;
   }
   r.finish();
+  if (const OptionsConflict c = options_conflict(o); !c.option.empty()) {
+    const std::string_view key = c.option.substr(c.option.find('.') + 1);  // the key inside this object
+    throw InputError(r.path(std::string(key)), std::string(c.why));
+  }
   return o;
 }
 

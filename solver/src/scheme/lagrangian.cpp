@@ -612,9 +612,9 @@ struct LagrangianScheme::Impl {
     // an end cell without one takes (4.15) alone.
     const std::size_t n = mesh.cells();
     const double period = mesh.x[n] - mesh.x[0];
-    const bool wrap_l = S.periodic_ && seg.begin == 0 && seg.end == n, wrap_r = wrap_l;
+    const bool wrap = S.periodic_ && seg.begin == 0 && seg.end == n;  // the segment is its own neighbour
     const auto centre = [&](std::size_t k) { return 0.5 * (mesh.x[k] + mesh.x[k + 1]); };
-    double s_left = wrap_l ? mesh.s[n - 1] : 0.0;   // s of cell i-1 before this stage's update
+    double s_left = wrap ? mesh.s[n - 1] : 0.0;   // s of cell i-1 before this stage's update
     const double s_first = mesh.s[seg.begin];        // for the wrap at the right end
     for (std::size_t i = seg.begin; i < seg.end; ++i) {
       // (4.4)-(4.5): d(m u)/dt = sigma*_{i+1/2} - sigma*_{i-1/2}, d(m E)/dt = (sigma* u*)_{i+1/2} - (sigma* u*)_{i-1/2};
@@ -631,7 +631,7 @@ struct LagrangianScheme::Impl {
         double ds = k43mu * dt * (ur - ul) / dx;
         const double s_own = mesh.s[i];
         if constexpr (D == Deviator::average_rate) {
-          const bool has_l = i > seg.begin || wrap_l, has_r = i + 1 < seg.end || wrap_r;
+          const bool has_l = i > seg.begin || wrap, has_r = i + 1 < seg.end || wrap;
           if (has_l && has_r) [[likely]] {
             const std::size_t l = i > seg.begin ? i - 1 : n - 1, r = i + 1 < seg.end ? i + 1 : 0;
             const double cl = i > seg.begin ? centre(l) : centre(l) - period;
@@ -682,6 +682,8 @@ LagrangianScheme::LagrangianScheme(std::vector<Material> materials, Mesh mesh, B
     : materials_(std::move(materials)), mesh_(std::move(mesh)), left_(left), right_(right), options_(options) {
   const std::size_t n = mesh_.cells();
   if (n == 0) throw InputError("layers", "the mesh has no cells");
+  if (const OptionsConflict c = options_conflict(options); !c.option.empty())
+    throw InputError(std::string(c.option), std::string(c.why));
   if ((left_.kind == BoundaryKind::periodic) != (right_.kind == BoundaryKind::periodic))
     throw InputError("boundaries", "periodic must be given on both sides or on neither");
   periodic_ = left_.kind == BoundaryKind::periodic;

@@ -87,7 +87,7 @@ constexpr std::string_view choice_kind(WenoMesh) noexcept { return "WENO mesh co
 enum class TimeIntegrator { ssprk3, euler };
 inline constexpr std::array<Choice<TimeIntegrator>, 2> kTimeIntegrators{{
     {"ssprk3", TimeIntegrator::ssprk3, "Shu-Osher TVD-RK3 (4.19)-(4.21), radial return after every stage"},
-    {"euler", TimeIntegrator::euler, "forward Euler (first-order runs)"},
+    {"euler", TimeIntegrator::euler, "forward Euler: first-order reconstruction only (with WENO3 it is unstable and refused)"},
 }};
 constexpr std::span<const Choice<TimeIntegrator>> choices(TimeIntegrator) noexcept { return kTimeIntegrators; }
 constexpr std::string_view choice_kind(TimeIntegrator) noexcept { return "time integrator"; }
@@ -115,6 +115,20 @@ struct Options {
 
   friend constexpr bool operator==(const Options&, const Options&) = default;
 };
+
+/// A combination of choices the scheme refuses, as (the option at fault, why), or {} when the
+/// options are usable. Forward Euler with WENO3 is linearly unstable (the third-order upwind-biased
+/// operator has eigenvalues outside Euler's stability region at every CFL): on the smooth scene its
+/// errors grow with N instead of falling.
+struct OptionsConflict {
+  std::string_view option, why;
+};
+[[nodiscard]] constexpr OptionsConflict options_conflict(const Options& o) noexcept {
+  if (o.time == TimeIntegrator::euler && o.reconstruction == Reconstruction::weno3)
+    return {"scheme.time", "euler needs scheme.reconstruction=first-order: forward Euler with WENO3 is unstable "
+                           "(the smooth scene's errors grow with N)"};
+  return {};
+}
 
 /// The paper's configuration (section 4), as printed: the `liu` weights, uniform-mesh coefficients
 /// and the rate form (4.15). `--set scheme.weights=liu --set scheme.mesh=uniform --set
