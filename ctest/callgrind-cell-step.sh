@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Instructions per cell-step of the paper's scheme, measured on the whole process under callgrind
-# (issue 8): total Ir of `ep1d run SCENE --cells N` / (N x steps), steps read from the run's JSON.
+#: total Ir of `ep1d run SCENE --cells N` / (N x steps), steps read from the run's JSON.
 # The authors' anchor: 5000 (1.15e9 Ir for 400 cells x 573 steps); target 1000, moonshot 500.
 #
 #   ctest/callgrind-cell-step.sh [--ep1d PATH] [--scene FILE] [--out FILE] [--max IR] [N ...]

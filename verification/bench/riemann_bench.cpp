@@ -1,7 +1,7 @@
 // ns per Riemann solve: MHLLCEP and HLLCE with each wave-speed strategy (paper, plastic-aware,
 // exact-shock) on the states of harness::riemann_bench_cases() (uniform, elastic, plastic
 // (precursor + plastic wave), Cu/Al, fluid). The solver, strategy and EOS types are fixed outside
-// the loop (WaveSpeedsTag<S>, Medium<E>), as in the scheme's sweeps. Target (issue 8): <= 40 ns
+// the loop (WaveSpeedsTag<S>, Medium<E>), as in the scheme's sweeps. Target: <= 40 ns
 // per call for paper / plastic-aware; exact-shock runs a full exact solve per call.
 // Counter "plastic": 1 when the solver reported a plastic wave on either side (checks the label).
 #include <benchmark/benchmark.h>

@@ -43,7 +43,7 @@ TEST(Eos, PressureInvertsEnergy) {
 }
 
 TEST(Eos, MieGruneisenDerivativeMatchesFiniteDifference) {
-  // f' (NOTES section 1) against a 6th-order central difference of f; the difference has
+  // f' (MODEL.md section 1) against a 6th-order central difference of f; the difference has
   // truncation ~h^6 and round-off ~eps/h, so 1e-9 relative is ample and still catches any slip.
   for (const char* name : {"copper", "aluminium", "tantalum", "steel-304"}) {
     const auto& mg = std::get<MieGruneisen>(builtin_material(name).eos);

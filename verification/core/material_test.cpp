@@ -46,7 +46,7 @@ TEST(Material, HypoElasticHasNoYieldSurface) {
 }
 
 TEST(Material, BuiltinsCarryTheNotesParameters) {
-  // NOTES section 2 item 5 (the physical values; the paper's section 5.4 swaps the labels).
+  // MODEL.md section 2 item 5 (the physical values; the paper's section 5.4 swaps the labels).
   const Material& cu = builtin_material("copper");
   const auto& cu_eos = std::get<MieGruneisen>(cu.eos);
   EXPECT_EQ(cu_eos.rho0, 8930.0);

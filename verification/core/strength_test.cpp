@@ -30,7 +30,7 @@ TEST(Strength, ElasticPathInvertsYieldDensity) {
       EXPECT_NEAR(elastic_deviator(s0, 8930.0, rho, mu), target, 16 * test::kEps * mu);
     }
   }
-  // Copper from rest (issue 2): 8930 exp(Y0 / (2 mu)) = 8938.934466...
+  // Copper from rest: 8930 exp(Y0 / (2 mu)) = 8938.934466...
   EXPECT_NEAR(elastic_density_at(-2 * y0 / 3, 0.0, 8930.0, mu), 8938.934466, 1e-6);
 }
 

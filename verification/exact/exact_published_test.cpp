@@ -1,5 +1,5 @@
 // The exact solver against published values: Toro's five Euler tests (the mu = Y0 = 0 limit of the
-// model), the copper piston of Udaykumar et al. (2003) Table 1 and the Wilkins impact state (NOTES
+// model), the copper piston of Udaykumar et al. (2003) Table 1 and the Wilkins impact state (MODEL.md
 // section 6).
 #include <gtest/gtest.h>
 
@@ -56,7 +56,7 @@ TEST(ExactPublished, ToroEulerTests) {
 }
 
 TEST(ExactPublished, CopperPistonUdaykumarTable1) {
-  // Udaykumar et al. (2003) Table 1 (NOTES section 6): 20 m/s piston into copper at rest, p = s = 0.
+  // Udaykumar et al. (2003) Table 1 (MODEL.md section 6): 20 m/s piston into copper at rest, p = s = 0.
   const Material& cu = builtin_material("copper");
   const auto x = exact::solve_piston({8930.0, 0.0, 0.0, 0.0}, cu, Side::right, 20.0);
   const auto rw = x.right_waves();  // x order: plastic shock, then precursor
@@ -94,7 +94,7 @@ TEST(ExactPublished, PistonEqualsSymmetricCollision) {
 }
 
 TEST(ExactPublished, WilkinsImpact) {
-  // NOTES section 6: Al flyer at 800 m/s on Al at rest, p = 1e-6.
+  // MODEL.md section 6: Al flyer at 800 m/s on Al at rest, p = 1e-6.
   const Material& al = builtin_material("aluminium");
   const auto x = exact::solve_exact({2785.0, 800.0, 1e-6, 0.0}, {2785.0, 0.0, 1e-6, 0.0}, al, al);
   expect_printed(x.u_star, 400.0, 1e-9, "u*");

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 7), built only in the `fuzz` preset (clang, EP1D_FUZZ=ON: everything is
+# libFuzzer targets, built only in the `fuzz` preset (clang, EP1D_FUZZ=ON: everything is
 # compiled with -fsanitize=fuzzer-no-link,address,undefined; the targets link libFuzzer's main).
 # Each target runs as a CTest test with label `fuzz` for a bounded time over its committed corpus
 # (corpus/<target>/, copied to a scratch folder so that new inputs are not written into the tree).

@@ -6,7 +6,7 @@ ep1d_add_gtest(ep1d_harness_tests
 
 # ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------
 # The refinement ladders run once each, as CTest fixtures; the assertions read their JSON.
-# Primitive-variable WENO3 reproduces the paper's table (NOTES section 2 item 9); the scene's own
+# Primitive-variable WENO3 reproduces the paper's table (MODEL.md section 2 item 9); the scene's own
 # characteristic-variable scheme runs too and is held to its measured orders.
 set(EP1D_STUDIES_DIR ${CMAKE_BINARY_DIR}/studies)
 file(MAKE_DIRECTORY ${EP1D_STUDIES_DIR})
@@ -24,10 +24,10 @@ endfunction()
 ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
 ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
 ep1d_accuracy_ladder(primitive-8000 8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
-# The four-point weights (issue 4: the variant that meets the shock scenes' order band) on the
+# The four-point weights (the variant that meets the shock scenes' order band) on the
 # paper's characteristic variables.
 ep1d_accuracy_ladder(characteristic-z4-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4)
-# The scale-invariant weights (issue 4's candidate for the shock scenes), recorded against the table.
+# The scale-invariant weights (a candidate for the shock scenes), recorded against the table.
 ep1d_accuracy_ladder(characteristic-liu-relative-2000 2000 "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
 # Every named choice at its design order on the smooth scene (MHLLCEP, characteristic variables and
 # the defaults unless named): ladders N = 50 ... 800 against N = 3200 (an integer ratio, 4 from the

@@ -3,16 +3,16 @@
 // The ladders run once each as CTest fixtures (`ep1d converge`, see CMakeLists.txt): accuracy.json
 // at N = 50, 100, 200, 400, 800 against the same scheme at N = 2000 (the paper's reference) and,
 // in the slow tier, against N = 8000. The table is reproduced with primitive-variable WENO3 (liu
-// weights, MHLLCEP, SSPRK3, CFL 0.5), the configuration NOTES section 2 item 9 found to give the
+// weights, MHLLCEP, SSPRK3, CFL 0.5), the configuration MODEL.md section 2 item 9 found to give the
 // paper's magnitudes; the scene's default characteristic-variable reconstruction is checked
-// against its own measured orders (below). Errors are in the paper's normalisation (NOTES section 2
+// against its own measured orders (below). Errors are in the paper's normalisation (MODEL.md section 2
 // item 9: rho errors / rho0, s_xx errors / max |s_xx,ref|; L1 = mean over cells, Linf = max).
 //
 // Published values (Liu, Cheng & Li 2019, Table 5.1):
 //   rho  L1: 7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7 (orders 2.97, 2.81, 2.63)
 //   s_xx L1: 8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6 (orders 2.98, 2.81, 2.63)
 //   Linf orders 3.27, 2.34, 2.36 (rho), 3.27, 2.33, 2.36 (s_xx)
-// Issue 5 asks: L1 orders of rho and s_xx >= 2.8 at every level, L1 at N = 400 no larger than the
+// The bounds held here: L1 orders of rho and s_xx >= 2.8 at every level, L1 at N = 400 no larger than the
 // paper's, Linf orders >= 2.0 at every level.
 #include <gtest/gtest.h>
 
@@ -128,7 +128,7 @@ TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
 
 TEST(Table51, CharacteristicLiuRelativeKeepsItsMeasuredOrders) {
   // scheme.weights=liu-relative (eps relative to the stencil; verification/scheme/convergence_test.cpp
-  // for why it was tried): it FAILS the issue's bounds here and is recorded, not proposed. Measured
+  // for why it was tried): it FAILS the required bounds here and is recorded, not proposed. Measured
   // L1 orders rho 2.48, 2.54, 1.85 and s_xx 2.48, 2.53, 1.85 for N = 50 -> 400, Linf 2.07, 2.78, 0.64
   // (rho and s_xx alike); N = 400 errors rho 2.90e-6, s_xx 3.09e-5 (the paper: 2.25e-7, 2.39e-6).
   // With the eps relative to the stencil the weights are fully nonlinear near the extrema of
@@ -179,7 +179,7 @@ void check_design(const Design& d) {
 }
 
 TEST(SmoothOrders, ThirdOrderChoicesHoldThirdOrderInEveryField) {
-  // The issue's goal: L1 >= 2.9 and Linf >= 2.5 at every level, rho, u, p and s_xx, with the
+  // The required goal: L1 >= 2.9 and Linf >= 2.5 at every level, rho, u, p and s_xx, with the
   // cell-width coefficients and the average-rate stress update (the defaults). Measured L1 orders
   // (N = 50 -> 800): z4 2.97-3.16, liu 2.95-3.10, js 2.95-4.66 (above three at the coarse levels),
   // z4 with characteristic-s 2.97-3.14, z4 with the HLLCE solver 2.97-3.16, z4 in primitive

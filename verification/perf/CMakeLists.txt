@@ -1,4 +1,4 @@
-# Performance checks that can fail (issue 8).
+# Performance checks that can fail.
 # The step loop allocates nothing: a counting global operator new in this executable only (fast).
 ep1d_add_gtest(ep1d_perf_allocation_tests
   SOURCES allocation_test.cpp
@@ -12,7 +12,7 @@ ep1d_add_cli_test(cli_bench_bad_option COMMAND bench --cells 400 LABELS cli perf
 ep1d_add_cli_test(cli_bench_quick COMMAND bench --quick --out ${CMAKE_CURRENT_BINARY_DIR}/bench.json
   LABELS cli perf slow TIMEOUT 300 PASS_REGEX "Scheme: flatness in N")
 # Instructions per cell-step of `ep1d run piston.json --cells 400` under callgrind, bounded by the
-# authors' anchor (5000; issue 8): a regression check, not the 1000 target. Needs valgrind
+# authors' anchor (5000): a regression check, not the 1000 target. Needs valgrind
 # (ctest/install-deps.sh); ~1-2 min under callgrind, hence slow.
 find_program(EP1D_VALGRIND valgrind)
 if(EP1D_VALGRIND)

@@ -1,4 +1,4 @@
-// The step loop allocates nothing (issue 8; NOTES section 7): a counting global operator new /
+// The step loop allocates nothing (MODEL.md section 7): a counting global operator new /
 // delete (replaced in this test executable only) watches 20 steps (stable_dt + step) after one
 // warm-up step, for every solver x reconstruction combination on a single-material scene (piston),
 // a fluid one (piston-fluid) and a two-material one (impact-plastic). Each call is counted on its

@@ -25,7 +25,7 @@ TEST(BenchScenes, PistonIsOnePlasticMaterial) {
   EXPECT_EQ(s.total_cells(), 400u);
   EXPECT_EQ(segments(s), 1u);
   ASSERT_TRUE(s.materials[0].has_strength());
-  EXPECT_EQ(s.materials[0].yield_strength(), 9e7);  // copper, NOTES 2.5
+  EXPECT_EQ(s.materials[0].yield_strength(), 9e7);  // copper, MODEL.md 2.5
 }
 
 TEST(BenchScenes, ElasticAndFluidTwinsChangeOnlyTheStrength) {

@@ -1,4 +1,4 @@
-// HLLCE-specific properties (riemann/hllce.hpp, NOTES section 3): p* is continuous by
+// HLLCE-specific properties (riemann/hllce.hpp, MODEL.md section 3): p* is continuous by
 // construction, and sigma* jumps when the two sides clamp to different yield strengths — the
 // paper's motivation for MHLLCEP (introduction, case 2b).
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@ namespace ep1d {
 namespace {
 
 TEST(Hllce, PressureIsContinuousAcrossTheContact) {
-  // p*_l and p*_r come from two algebraically equal expressions (NOTES 3.4); their difference is
+  // p*_l and p*_r come from two algebraically equal expressions (MODEL.md 3.4); their difference is
   // rounding of terms ~ |p| + |A (u* + x - u)|, bounded by 64 ulps of that scale.
   for (const auto& pb : test::random_problems(3001, 600)) {
     const RiemannResult r = solve_riemann(RiemannSolverKind::hllce, WaveSpeeds::paper, pb.left, pb.right,
@@ -25,7 +25,7 @@ TEST(Hllce, PressureIsContinuousAcrossTheContact) {
 TEST(Hllce, CauchyStressJumpsWhenSidesClampToDifferentYieldStrengths) {
   // The Cu/Al interface of paper 5.5 after impact: copper at its compressive yield (-2/3 9e7),
   // aluminium at its own (-2/3 3e8), still converging at 10 m/s. HLLCE carries s linearly through
-  // the star region and clamps each side with its own Y0 (NOTES 3.2): copper clamps, aluminium does
+  // the star region and clamps each side with its own Y0 (MODEL.md 3.2): copper clamps, aluminium does
   // not, and with p* continuous sigma* jumps by exactly s*_l - s*_r (~1e8 Pa here). MHLLCEP on the
   // same problem keeps sigma continuous.
   const Material& cu = builtin_material("copper");

@@ -75,7 +75,7 @@ TEST(Mhllcep, YieldStateSatisfiesRankineHugoniot) {
 }
 
 TEST(Mhllcep, CopperFromRestYieldsAtTheElasticLimitDensity) {
-  // Issue 2 / NOTES section 6: copper from rest yields at 8930 exp(Y0 / (2 mu)) = 8938.934466...
+  // MODEL.md section 6: copper from rest yields at 8930 exp(Y0 / (2 mu)) = 8938.934466...
   const Material& cu = builtin_material("copper");
   const State l{8930.0, 20.0, 1e5, 0.0}, r{8930.0, -20.0, 1e5, 0.0};
   const RiemannResult res = mhllcep(l, r, cu, cu);
@@ -85,7 +85,7 @@ TEST(Mhllcep, CopperFromRestYieldsAtTheElasticLimitDensity) {
   EXPECT_NEAR(res.yield_left.rho, 8938.934466, 5e-7);  // the printed digits
   EXPECT_DOUBLE_EQ(res.yield_left.s, -6e7);
   // Compression slows a left-moving... the left material (moving right) is decelerated by its
-  // precursor: NOTES section 2 item 1 (the summary's sign, not (3.60)'s).
+  // precursor: MODEL.md section 2 item 1 (the summary's sign, not (3.60)'s).
   EXPECT_LT(res.yield_left.u, l.u);
   EXPECT_GT(res.yield_right.u, r.u);
 }

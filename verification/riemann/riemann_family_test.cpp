@@ -57,7 +57,7 @@ using Solvers = ::testing::Types<MhllcepSolver, HllceSolver>;
 TYPED_TEST_SUITE(RiemannFamily, Solvers);
 
 constexpr WaveSpeeds kStrategies[] = {WaveSpeeds::paper, WaveSpeeds::plastic_aware};
-constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50 (issue 2: several hundred)
+constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50 (several hundred problems)
 
 TYPED_TEST(RiemannFamily, EqualStatesAreAFixedPoint) {
   // Consistency: W_l = W_r gives u* = u, sigma* = sigma and no plastic wave. The HLLC formulas

@@ -1,4 +1,4 @@
-# Robustness (issue 7): the hard scenes (verification/scenes/hard), bad input, determinism and
+# Robustness: the hard scenes (verification/scenes/hard), bad input, determinism and
 # atomic outputs.
 # Each test < 1 s here (the Wilkins-walls run ~2 s); TIMEOUT 180 leaves room for the checked preset
 # (ASan + UBSan at -O1).

@@ -1,4 +1,4 @@
-// Bad input (issue 7): every malformed or unphysical scene gets a message naming the file, the JSON
+// Bad input: every malformed or unphysical scene gets a message naming the file, the JSON
 // path of the field and what was expected; exit code 2; no output file (and no temporary file)
 // left behind. The same for `ep1d riemann` states. Each case mutates one field of a small valid
 // scene (checked to run first), runs the real `ep1d run` in a scratch folder and checks

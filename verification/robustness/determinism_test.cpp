@@ -1,4 +1,4 @@
-// Determinism and atomic outputs (issue 7).
+// Determinism and atomic outputs.
 // - Two runs of a scene give byte-identical output JSON apart from the timing fields: two `ep1d run`
 //   processes, and two in-process runs on concurrent threads (no hidden shared state).
 // - Outputs are written atomically (io::write_file_atomic: temporary file in the target's folder,

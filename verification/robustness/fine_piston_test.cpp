@@ -1,4 +1,4 @@
-// The very fine piston (issue 7): verification/scenes/hard/piston-fine.json, N = 20000 (dx = 50 um),
+// The very fine piston: verification/scenes/hard/piston-fine.json, N = 20000 (dx = 50 um),
 // t = 30 us (~90 s of CPU: the slow tier). Stable, conservative to round-off (measured momentum 8.8e-15,
 // energy 3.9e-14 relative after 5724 steps), and much closer to the exact piston solution than at N = 400.
 #include <gtest/gtest.h>

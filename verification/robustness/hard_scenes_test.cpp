@@ -1,4 +1,4 @@
-// The hard scenes (issue 7; verification/scenes/hard/*.json) through the Lagrangian scheme
+// The hard scenes (verification/scenes/hard/*.json) through the Lagrangian scheme
 // (MHLLCEP, characteristic WENO3, SSPRK3 unless a scene says otherwise). Each either runs stably
 // - reaches t_end, every value finite, density and cell size positive, mass exact, momentum and
 // energy to round-off net of the boundary ledger - and agrees with the exact solution where there

@@ -1,4 +1,4 @@
-# The Lagrangian scheme and the paper's scenes (issue 4).
+# The Lagrangian scheme and the paper's scenes.
 ep1d_add_gtest(ep1d_scheme_tests
   SOURCES reconstruction_test.cpp lagrangian_test.cpp conservation_test.cpp symmetry_test.cpp
   LABELS scheme)

@@ -1,4 +1,4 @@
-// Convergence of the scheme to the exact solution (slow), N = 100, 200, 400, 800 (the ladder;
+// Convergence of the scheme to the exact solution (slow), N = 100, 200, 400, 800 (the required ladder;
 // one study also 200 ... 1600, see FourPointWeights).
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ struct Study {
   const char* scene;
   const char* riemann;
   const char* reconstruction;
-  double min_order;  ///< the issue's bound: 0.8 (WENO3), 0.4 (first order), unless stated
+  double min_order;  ///< the required bound: 0.8 (WENO3), 0.4 (first order), unless stated
   const char* variables = "characteristic";  ///< scheme.variables (WENO3 only)
   const char* weights = "liu";               ///< scheme.weights (WENO3 only)
   std::size_t coarse = 100;                  ///< the ladder: coarse, 2, 4, 8 x coarse
@@ -75,12 +75,12 @@ TEST_P(Convergence, L1ErrorsDecreaseWithTheObservedOrder) {
 //   piston         mhllcep/hllce weno3  0.75 0.78 0.75 0.57
 //   impact-elastic mhllcep/hllce weno3  0.78 0.80 0.79 0.79
 //   impact-plastic mhllcep weno3        0.65 0.68 0.66 0.66
-//   wilkins-early  mhllcep/hllce weno3  >= 0.8 (passes the bound)
-//   first order, all scenes             >= 0.4 (passes the bound; ~0.5, NOTES item 11)
+//   wilkins-early  mhllcep/hllce weno3  >= 0.8 (passes the required bound)
+//   first order, all scenes             >= 0.4 (passes the required bound; ~0.5, MODEL.md 2.11)
 // Pairwise orders up to N = 1600 (piston: rho 0.76 0.71 0.80 0.77, s_xx 0.56 0.58 0.56 0.46, and
 // 0.30 for 1600 -> 3200; impact-plastic rho 0.60 0.64 0.73 0.73).
-// SHORTFALLS of the paper's weights against the 0.8 for WENO3 (in the report; the bounds
-// below are the measured values minus ~0.05, so a regression shows, and they are NOT the issue's
+// SHORTFALLS of the paper's weights against the required 0.8 for WENO3 (in the report; the bounds
+// below are the measured values minus ~0.05, so a regression shows, and they are NOT the required
 // target; the weights that meet it are z4: the FourPointWeights instantiation further down).
 // Diagnosis (measured cell by cell against the exact solution): (1) the liu weights' absolute
 // eps = 1e-6 acts on unit-free characteristic amplitudes (~ du / 2c ~ 1e-3 for these weak waves), so
@@ -106,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Study{"wilkins-early", "hllce", "first-order", 0.4}),
     study_name);
 
-// The candidates for the 0.8 (run with the choice set explicitly; the default is the lead's
+// The candidates for the required 0.8 (run with the choice set explicitly; the default is the lead's
 // to change). Fitted L1 orders (rho, u, p, s_xx), N = 100 ... 800; MHLLCEP and HLLCE agree to the
 // printed digits on every scene but impact-plastic (HLLCE excluded there, as above):
 //                    primitive/liu          characteristic/liu-relative   characteristic-s/liu-relative
@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(
 //     below; rho, u, p 0.85 0.84 0.85 0.82).
 //   wilkins-early, every variant: 800 -> 1600 drops (rho ~0.4-0.5, s_xx < 0): the precursor and
 //     the plastic shock are 0.2 mm apart, and once the smeared precursor is resolved (N >= 800)
-//     the error between them stops shrinking until it separates; the range 100 ... 800 is
+//     the error between them stops shrinking until it separates; the required range 100 ... 800 is
 //     not affected.
 //   impact-plastic characteristic-s/liu-relative rho 0.68 0.76 0.89 0.88: rising likewise.
 // Table 5.1 (accuracy.json against N = 2000, paper normalisation): primitive/liu is the table's
@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
 // N = 400 errors 1.57e-7 / 1.47e-6 below the paper's 2.25e-7 / 2.39e-6); characteristic/liu-relative
 // fails it (L1 orders rho 2.50 2.56 1.83, s_xx 2.50 2.56 1.81, Linf down to 0.62: with an eps
 // relative to the stencil the weights are fully nonlinear near the extrema of every characteristic
-// field), and so does characteristic-s/liu-relative (rho 2.50 2.55 1.82, Linf down to 0.65). Bounds: measured minimum over the fields minus 0.05, and the 0.8 where that is
+// field), and so does characteristic-s/liu-relative (rho 2.50 2.55 1.82, Linf down to 0.65). Bounds: measured minimum over the fields minus 0.05, and the required 0.8 where that is
 // higher than 0.8.
 INSTANTIATE_TEST_SUITE_P(
     Candidates, Convergence,
@@ -162,19 +162,19 @@ INSTANTIATE_TEST_SUITE_P(
 
 // The four-point weights (scheme.weights=z4, reconstruction.hpp: scale-free like liu-relative, third
 // order at critical points unlike it) on the paper's characteristic variables: the variant that meets
-// the 0.8 on every scene and keeps Table 5.1 (table51_test.cpp: L1 orders rho 3.12 3.28
+// the required 0.8 on every scene and keeps Table 5.1 (table51_test.cpp: L1 orders rho 3.12 3.28
 // 3.05, s_xx 3.19 3.40 2.41, Linf >= 3.17; N = 400 errors below the paper's). Fitted L1 orders
 // (rho, u, p, s_xx), N = 100 ... 800, measured (MHLLCEP; HLLCE within 0.01 on all but impact-plastic):
 //   piston           0.87 0.87 0.87 0.86
 //   impact-elastic   0.85 0.87 0.86 0.86
 //   impact-plastic   0.78 0.80 0.79 0.80   (200 ... 1600: see below)
 //   wilkins-early    0.94 0.98 0.94 0.94
-// impact-plastic is pre-asymptotic at the coarse end for every variant measured (primitive
+// impact-plastic is pre-asymptotic at the required coarse end for every variant measured (primitive
 // 0.78 0.79 0.78 0.81; characteristic-s/liu-relative 0.78 0.79 0.78 0.80): copper's precursor
 // and plastic shock are 1.5 mm apart at t = 2 us, 3 cells at N = 100 and 6 at N = 200, and its
 // pairwise orders rise to their asymptote only from N = 400 (z4: rho 0.77 (200 -> 400), 0.88, 0.87;
-// 0.70 from 100 -> 200). The ladder for it is held at the measured 0.78 minus 0.03; the
-// ladder that resolves the two-wave structure (N = 200 ... 1600) is held at the 0.8.
+// 0.70 from 100 -> 200). The required ladder for it is held at the measured 0.78 minus 0.03; the
+// ladder that resolves the two-wave structure (N = 200 ... 1600) is held at the required 0.8.
 // Power 1 instead of 2 in the weights (kappa 1e-2) unloaded Wilkins' plastic region (s_xx order
 // 0.52); kappa = 1e-1 limits weak fronts too little (piston s_xx 0.65), 1e-3 loses Table 5.1's
 // coarse levels (L1 order 2.47 from N = 50 to 100).

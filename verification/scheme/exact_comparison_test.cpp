@@ -62,7 +62,7 @@ TEST(ExactComparison, FreeSurfaceReproducesTheExactRelease) {
   // half problem). The free-node treatment (sigma* = 0, u* from the one-sided problem) must
   // converge to it. Measured fitted orders over N = 100 ... 400 (WENO3): rho 0.74, u 0.78,
   // p 0.74, s_xx 0.61 (the same characteristic-scaling shortfall as the piston; see
-  // convergence_test.cpp): bound 0.55 (below the issue's 0.8; in the report). The surface
+  // convergence_test.cpp): bound 0.55 (below the required 0.8; in the report). The surface
   // velocity approaches the exact one (-28.189 vs -28.162 m/s at N = 400).
   const io::Json doc = io::Json::parse(R"({
     "name": "free-release",

@@ -1,6 +1,6 @@
-// The exact solution of a scene that is a Riemann or half-Riemann problem up to t_end (NOTES
+// The exact solution of a scene that is a Riemann or half-Riemann problem up to t_end (MODEL.md
 // section 5): piston (a piston half problem), two layers (the impact), a free surface (the
-// release half problem), sampled at the Eulerian cell centres; and the L1 errors the issue asks
+// release half problem), sampled at the Eulerian cell centres; and the L1 errors asked
 // for (L1 = sum over cells |q - q_exact| dx).
 #pragma once
 

@@ -453,7 +453,7 @@ TEST(Weno3Mesh, UniformCoefficientsAreSecondOrderOnAStretchedMeshAndCellWidthsTh
   RecordProperty("cell_widths_order", std::to_string(std::log2(c1 / c2)));
 }
 
-// ---- The eigensystem (NOTES item 13: verify numerically, never trust (3.6) as printed) ---------
+// ---- The eigensystem (MODEL.md 2.13: verify numerically, never trust (3.6) as printed) ---------
 
 template <LinearEos E>
 void check_basis_matches_matrices(const Medium<E>& m, const State& w, std::mt19937_64& rng, const std::string& what) {
@@ -544,7 +544,7 @@ TEST(Eigensystem, DiagonalisesTheJacobianForAFluidAndAGas) {
 }
 
 TEST(Eigensystem, JacobianRowFourIsTheCorrectedOne) {
-  // NOTES item 13: row 4 of (3.3) is (4 mu u / (3 rho), -4 mu / (3 rho), 0, u).
+  // MODEL.md 2.13: row 4 of (3.3) is (4 mu u / (3 rho), -4 mu / (3 rho), 0, u).
   const Material& cu = builtin_material("copper");
   const State w{9000.0, 12.0, 1e9, -3e7};
   with_medium(cu, [&](const auto& m) {

@@ -129,7 +129,7 @@ TEST_P(Solvers, StationaryContactStaysAtRest) {
 
 double mirror_defect(const std::string& solver, const std::string& reconstruction, const std::string& weights = "liu") {
   // impact-plastic (Cu at 60 m/s onto Al) mapped by x -> L - x, u -> -u, then u -> u + 60 m/s is
-  // impact-plastic-mirror (Al at 60 m/s onto Cu; NOTES item 6). Cell i of one is cell N-1-i of
+  // impact-plastic-mirror (Al at 60 m/s onto Cu; MODEL.md 2.6). Cell i of one is cell N-1-i of
   // the other. The boundaries differ only where nothing happens before t_end (a free surface at
   // sigma = -1e-12 Pa against a piston moving with the material). Returns the worst difference
   // relative to each field's range over rho, p, s_xx, u and x.

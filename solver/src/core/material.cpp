@@ -1,5 +1,5 @@
 // Material factories and the built-in material table.
-// References: NOTES.md section 2 item 5 (copper, aluminium: Wilkins 1963; Udaykumar et al. 2003);
+// References: MODEL.md section 2 item 5 (copper, aluminium: Wilkins 1963; Udaykumar et al. 2003);
 // D. J. Steinberg, "Equation of state and strength properties of selected materials",
 // LLNL UCRL-MA-106439 (1996) (tantalum, stainless steel 304, tungsten, lead, beryllium, nickel,
 // molybdenum: rho0, C0 -> a0, S1 -> s, Gamma0, G0 -> mu, Y0; the scene families span them).
@@ -80,8 +80,8 @@ struct Builtin {
 
 // rho0 [kg/m^3], a0 [m/s], Gamma0, s, mu [Pa], Y0 [Pa].
 constexpr std::array<Builtin, 9> kBuiltins{{
-    {"copper", 8930.0, 3940.0, 2.0, 1.49, 4.5e10, 9.0e7},         // NOTES 2.5 (paper 5.2)
-    {"aluminium", 2785.0, 5328.0, 2.0, 1.338, 2.76e10, 3.0e8},    // NOTES 2.5 (paper 5.3)
+    {"copper", 8930.0, 3940.0, 2.0, 1.49, 4.5e10, 9.0e7},         // MODEL.md 2.5 (paper 5.2)
+    {"aluminium", 2785.0, 5328.0, 2.0, 1.338, 2.76e10, 3.0e8},    // MODEL.md 2.5 (paper 5.3)
     {"tantalum", 16690.0, 3414.0, 1.67, 1.201, 6.9e10, 7.7e8},    // Steinberg 1996
     {"steel-304", 7900.0, 4570.0, 1.93, 1.49, 7.7e10, 3.4e8},     // Steinberg 1996 (SS 304)
     {"tungsten", 19300.0, 4029.0, 1.67, 1.237, 1.6e11, 2.2e9},    // Steinberg 1996 (hard)

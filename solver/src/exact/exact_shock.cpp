@@ -2,7 +2,7 @@
 // exact star state.
 //
 // References: the paper, (3.33)-(3.37) and (3.61)-(3.93) (where the speeds enter), its abstract's claim
-// "if the non-linear waves are only shocks, MHLLCEP is theoretically accurate"; NOTES.md section 2
+// "if the non-linear waves are only shocks, MHLLCEP is theoretically accurate"; MODEL.md section 2
 // items 2 and 7; ep1d/exact/exact.hpp.
 //
 // For each side the speed of the HLLC wave adjacent to the star region is the Rankine-Hugoniot speed

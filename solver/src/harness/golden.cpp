@@ -24,8 +24,8 @@ constexpr std::array<std::string_view, 3> kMhllcepFirst{"scheme.riemann=mhllcep"
 constexpr std::array<std::string_view, 3> kHllceFirst{"scheme.riemann=hllce", "scheme.reconstruction=first-order",
                                                       "scheme.time=euler"};
 constexpr std::array<std::string_view, 0> kNone{};
-// Wilkins to 5 us needs a fine-mesh reference (NOTES section 5: exact only until ~0.8 us); the
-// paper used N = 4000, the issue asks for 8000 or more.
+// Wilkins to 5 us needs a fine-mesh reference (MODEL.md section 5: exact only until ~0.8 us); the
+// paper used N = 4000, the harness uses 8000 or more.
 constexpr std::array<std::string_view, 1> kReferenceScenes{"wilkins"};
 
 constexpr std::array<GoldenVariant, 5> kVariants{{

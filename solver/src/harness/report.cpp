@@ -168,7 +168,7 @@ void riemann_section(const ReportSpec& spec, std::ostream& md, std::vector<std::
      << "| mhllcep | " << sci(worst_sigma_jump[0]) << " | " << sci(worst_p_jump[0]) << " |\n"
      << "| hllce | " << sci(worst_sigma_jump[1]) << " | " << sci(worst_p_jump[1]) << " |\n\n"
      << "MHLLCEP keeps σ continuous by construction (eq. 3.18) and lets p jump where the deviators differ; HLLCE keeps"
-        " p continuous and lets σ jump when the two sides clamp to different yield strengths (NOTES section 3).\n\n";
+        " p continuous and lets σ jump when the two sides clamp to different yield strengths (MODEL.md section 3).\n\n";
   headline.push_back("Riemann level: MHLLCEP's largest σ* jump at a contact over the impact grid " +
                      sci(worst_sigma_jump[0]) + " (round-off); HLLCE's " + sci(worst_sigma_jump[1]) + ".");
 }
@@ -450,9 +450,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     std::ostringstream md;
     md << "# Accuracy: Table 5.1 side by side\n\n" << stamp
        << "Scene `accuracy.json` (paper 5.1): smooth periodic copper, t = 1e-4 s. Errors in the paper's normalisation"
-          " (NOTES section 2 item 9): ρ errors / ρ0, s_xx errors / max|s_xx,ref|, L1 = mean over cells, L∞ = max."
+          " (MODEL.md section 2 item 9): ρ errors / ρ0, s_xx errors / max|s_xx,ref|, L1 = mean over cells, L∞ = max."
           " The reference is the same scheme on a fine mesh, projected in the mass coordinate. Primitive-variable"
-          " WENO3 (liu weights) is the configuration that reproduces the paper's table (NOTES item 9); the paper's own"
+          " WENO3 (liu weights) is the configuration that reproduces the paper's table (MODEL.md 2.9); the paper's own"
           " configuration, characteristic variables (paper 4.1.1) with the liu weights, is shown too, with ep1d's"
           " four-point weights (`scheme.weights=z4`: third order here, but ringing behind strong plastic shocks:"
           " families.md), and with the default weights (`z-squared`: converged plateaus on every impact, SECOND order"
@@ -592,7 +592,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       write(data / ("profiles-" + scene + ".json"), plot.dump());
       md << "\n![" << scene << "](profiles-" << scene << ".png)\n\n";
     }
-    // Observed orders at the fronts: the issue's band (WENO3 >= 0.8, first order >= 0.4), fitted.
+    // Observed orders at the fronts: the required band (WENO3 >= 0.8, first order >= 0.4), fitted.
     md << "## Observed orders (fitted L1, N = 100 ... 800)\n\nLeast-squares slope of log L1 against log h over"
           " the four levels, per field; the acceptance band is 0.8 for WENO3 and 0.4 for first order. The paper's"
           " weights (`liu`, absolute eps = 1e-6) leave the weak elastic fronts, whose characteristic amplitudes are"
@@ -695,7 +695,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   progress("hard scenes (stability.md)");
   write(out / "stability.md", "# Stability: the hard scenes\n\n" + stamp + stability_report(spec.scenes_dir, spec.threads));
 
-  // ---- performance.md (issue 8): ep1d bench --quick, plus data/callgrind.json when present ----
+  // ---- performance.md: ep1d bench --quick, plus data/callgrind.json when present ----
   progress("performance figures (ep1d bench --quick, one thread)");
   const BenchResult bench = run_bench(BenchSpec{true, spec.scenes_dir});
   write(data / "performance.json", to_json(bench).dump(1));

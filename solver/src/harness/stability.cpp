@@ -175,7 +175,7 @@ std::string stability_report(const std::string& scenes_dir, unsigned threads) {
   run_parallel(jobs, threads);
 
   std::ostringstream md;
-  md << "Scenes `verification/scenes/hard/*.json` (issue 7), each run to t_end with its own scheme options"
+  md << "Scenes `verification/scenes/hard/*.json`, each run to t_end with its own scheme options"
         " (MHLLCEP, characteristic WENO3, SSPRK3; CFL 0.5 unless the scene says otherwise). *L1_rel* is the L1"
         " error against the exact solution divided by (domain length × the exact solution's range of the field);"
         " *overshoot* is how far the run leaves the exact solution's range, as a fraction of that range (the"

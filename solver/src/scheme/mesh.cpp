@@ -1,5 +1,5 @@
 // Building the Lagrangian mesh from a scene (scheme/mesh.hpp).
-// References: the paper (4.3), (4.16); NOTES section 2 item 12 (Gauss-quadrature cell averages).
+// References: the paper (4.3), (4.16); MODEL.md section 2 item 12 (Gauss-quadrature cell averages).
 #include "ep1d/scheme/mesh.hpp"
 
 #include <array>
@@ -76,7 +76,7 @@ Mesh build_mesh(const Scene& scene) {
           en = mass * (internal_energy(m.eos, w.rho, w.p) + 0.5 * w.u * w.u);
           s_int = w.s * dx;
         } else {
-          // Cell averages of the conserved variables and of s (NOTES item 12).
+          // Cell averages of the conserved variables and of s (MODEL.md 2.12).
           for (std::size_t g = 0; g < kGaussX.size(); ++g) {
             const double xg = 0.5 * (xl + xr) + 0.5 * dx * kGaussX[g];
             const double wg = 0.5 * dx * kGaussW[g];

@@ -1,6 +1,6 @@
 // ep1d/core/eos.hpp — equations of state, as value types.
 //
-// References: the paper, eq. (2.4) (Mie-Grueneisen) and (3.5) (a^2); shared/reference/NOTES.md
+// References: the paper, eq. (2.4) (Mie-Grueneisen) and (3.5) (a^2); solver/MODEL.md
 // section 1 (f and f'). Toro (2009), section 1.2 (ideal and stiffened gas).
 //
 // Every EOS here is linear in the specific internal energy:  p(rho, e) = A(rho) + B(rho) e.
@@ -28,7 +28,7 @@ struct LinearInE {
 
 /// Mie-Grueneisen (2.4): p = rho0 a0^2 f(eta) + rho0 Gamma0 e, eta = rho/rho0,
 ///   f(eta)  = (eta-1)(eta - Gamma0(eta-1)/2) / (eta - s(eta-1))^2,
-///   f'(eta) = (eta + (s-Gamma0)(eta-1)) / (eta - s(eta-1))^3          (NOTES section 1).
+///   f'(eta) = (eta + (s-Gamma0)(eta-1)) / (eta - s(eta-1))^3          (MODEL.md section 1).
 /// `hugoniot_slope` is the paper's s (U_s = a0 + s u_p); the name `s` is kept for deviatoric stress.
 /// Singular where eta - s(eta-1) = 0, i.e. rho = rho0 s/(s-1) (for s > 1): `rho_max()`.
 struct MieGruneisen {

@@ -1,6 +1,6 @@
 // ep1d/core/material.hpp — a material is an EOS plus a strength model, validated once.
 //
-// References: the paper, (3.5) (sound speeds); NOTES.md section 1 (c_pl), section 2 item 5
+// References: the paper, (3.5) (sound speeds); MODEL.md section 1 (c_pl), section 2 item 5
 // (the physical copper and aluminium parameters).
 //
 // `Material` is the run-time description (variants, name). Kernels never see it: they take a
@@ -46,7 +46,7 @@ struct Material {
 /// HypoElastic (no yield surface); mu > 0.
 [[nodiscard]] Strength make_hypo_elastic(double shear_modulus, const std::string& path = "");
 
-/// Built-in materials (NOTES section 2 item 5, from Wilkins 1963 / Udaykumar et al. 2003):
+/// Built-in materials (MODEL.md section 2 item 5, from Wilkins 1963 / Udaykumar et al. 2003):
 /// copper, aluminium; plus the further metals listed in builtin_material_names().
 [[nodiscard]] std::span<const std::string_view> builtin_material_names() noexcept;
 /// Throws InputError(path) for an unknown name, listing the known ones.
@@ -100,7 +100,7 @@ template <LinearEos E>
 // ---- Sound speeds (3.5) -----------------------------------------------------------------------
 
 /// S^2 = a^2 - (dp/de) s / rho^2: the longitudinal speed without the shear term, i.e. the plastic
-/// sound speed c_pl^2 of NOTES section 1.
+/// sound speed c_pl^2 of MODEL.md section 1.
 /// The same, with the EOS coefficients l = linear(w.rho) and e already at hand (no repeated EOS work).
 [[nodiscard]] inline double plastic_sound_speed2(const LinearInE& l, const State& w, double e) noexcept {
   return l.dA_drho + l.dB_drho * e + (w.p - w.s) * l.B / (w.rho * w.rho);
@@ -117,7 +117,7 @@ template <LinearEos E>
   return plastic_sound_speed2(m, w) + (4.0 / 3.0) * m.mu / w.rho;
 }
 
-/// True when |s| is on the yield surface, to round-off (NOTES section 2 item 10). A deviator that
+/// True when |s| is on the yield surface, to round-off (MODEL.md section 2 item 10). A deviator that
 /// went through (3.26) carries an absolute error ~ mu eps (the log of a ratio near 1 times
 /// (4/3) mu), so the band is 1e-12 (s_yield + mu): ~0.05 Pa for copper, far below any physical s.
 template <LinearEos E>

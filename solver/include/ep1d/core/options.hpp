@@ -48,7 +48,7 @@ constexpr std::string_view choice_kind(WaveSpeeds) noexcept { return "wave-speed
 enum class Reconstruction { first_order, weno3 };
 inline constexpr std::array<Choice<Reconstruction>, 2> kReconstructions{{
     {"first-order", Reconstruction::first_order, "piecewise constant (Godunov); forward Euler in time"},
-    {"weno3", Reconstruction::weno3, "third-order WENO (NOTES section 4)"},
+    {"weno3", Reconstruction::weno3, "third-order WENO (MODEL.md section 4)"},
 }};
 constexpr std::span<const Choice<Reconstruction>> choices(Reconstruction) noexcept { return kReconstructions; }
 constexpr std::string_view choice_kind(Reconstruction) noexcept { return "reconstruction"; }

@@ -2,7 +2,7 @@
 // closure along waves, perfect plasticity), multi-material; the harness's oracle.
 //
 // References: Liu, Cheng & Li (2019): (3.1) the Riemann problem, (3.18) u and sigma continuous at the
-// contact, (3.26), (3.45)-(3.59); shared/reference/NOTES.md sections 1, 2 (items 1, 10), 6, 7.
+// contact, (3.26), (3.45)-(3.59); solver/MODEL.md sections 1, 2 (items 1, 10), 6, 7.
 // The wave curves are in ep1d/exact/wave_curve.hpp.
 //
 // Method. Each side's wave curve is parametrised by the density behind its wave(s); along it sigma is

@@ -4,7 +4,7 @@
 //
 // References: Liu, Cheng & Li (2019) ("the paper"): (3.26) hypo-elastic law along a wave, (3.45)-(3.59)
 // Rankine-Hugoniot relations (written for any p = A(rho) + B(rho) e), (3.49) yield densities;
-// shared/reference/NOTES.md section 1 (conventions, shock and rarefaction relations), section 2
+// solver/MODEL.md section 1 (conventions, shock and rarefaction relations), section 2
 // item 10 (a state within round-off of the yield surface is yielded), section 7 (overdriven branch).
 //
 // Notation. The side's state ahead of its waves is K = (rho_K, u_K, p_K, s_K, e_K); `sign` is -1 for
@@ -24,7 +24,7 @@
 // rho_K exp(2 s_y 3/(4 mu))) and then yields in reverse; likewise a compression-yielded state in tension.
 // A hydrodynamic medium has one branch each way (shock / isentropic fan).
 //
-// Shocks (NOTES 1, paper (3.56)-(3.58)): e - e_K = -(sigma_K + sigma) tau / 2 with sigma = s - A - B e is
+// Shocks (MODEL.md section 1, paper (3.56)-(3.58)): e - e_K = -(sigma_K + sigma) tau / 2 with sigma = s - A - B e is
 // linear in e, so  e = (e_K - tau (sigma_K + s - A)/2) / (1 - tau B / 2);  mass flux
 // m^2 = (sigma_K - sigma)/tau, u = u_K + sign sqrt((sigma_K - sigma) tau), speed = u_K + sign m / rho_K.
 // The two-wave structure is admissible while the plastic shock is not faster than the precursor:
@@ -32,7 +32,7 @@
 // At m_pl = m_pre the three states lie on one Rayleigh line and the single shock K -> rho has the
 // same (u, sigma, e): the curve is continuous across the overdriven threshold.
 //
-// Fans (NOTES 1): with y = ln(rho/rho_K),  de/dy = (A - s)/rho + (B/rho) e,  du/dy = sign c.
+// Fans (MODEL.md section 1): with y = ln(rho/rho_K),  de/dy = (A - s)/rho + (B/rho) e,  du/dy = sign c.
 // The e-equation is linear: with phi(y) = int_0^y B/rho dy' (closed form because every EOS here has
 // B affine in rho, B = B0 + B1 rho: phi = B0 (1/rho_K - 1/rho) + B1 ln(rho/rho_K)),
 //   e(y) = exp(phi(y)) [ e_K + int_0^y exp(-phi) (A - s)/rho dy' ],
@@ -40,7 +40,7 @@
 // panels (FanCurve: 17 nodes, spectral integration, a-posteriori tail test, built lazily once per
 // side); sampling inside a fan (ExactSolution::sample) uses the independent composite Gauss-Kronrod
 // Fan below. The log variable keeps the integrands smooth even for the near-vacuum fans of the
-// Euler tests. c^2 = a^2 - B s/rho^2 (+ 4 mu/(3 rho) on the elastic branch), (3.5) / NOTES 1.
+// Euler tests. c^2 = a^2 - B s/rho^2 (+ 4 mu/(3 rho) on the elastic branch), (3.5) / MODEL.md section 1.
 // Along a fan d sigma/d rho = -c^2 and du/d rho = sign c/rho (the slopes of the Newton iterations).
 #pragma once
 
@@ -197,7 +197,7 @@ template <LinearEos E>
   return ds_b - (l.dA_drho + l.dB_drho * b.e + l.B * de);
 }
 
-/// Step 1 (paper (3.56)-(3.59) for any p = A + B e; NOTES 1): the closed-form Hugoniot from `a` to
+/// Step 1 (paper (3.56)-(3.59) for any p = A + B e; MODEL.md section 1): the closed-form Hugoniot from `a` to
 /// density rho with deviator s_b behind (ds_b = d s_b / d rho: -(4/3) mu / rho elastic, 0 plastic).
 /// A jump weaker than Tolerances::weak_jump (|tau| rho_a) takes its mass flux from the acoustic
 /// limit m^2 = -d sigma / d tau = rho^2 (-d sigma / d rho) at b: the secant m^2 = (sigma_a - sigma_b) /
@@ -246,7 +246,7 @@ struct Fan {
   [[nodiscard]] double deviator(double y) const noexcept {
     return plastic ? a.s : a.s - (4.0 / 3.0) * m.mu * y;
   }
-  /// Step 2 (NOTES 1, integrating factor): e at y = ln(rho/rho_a).
+  /// Step 2 (MODEL.md section 1, integrating factor): e at y = ln(rho/rho_a).
   [[nodiscard]] double energy(double y) const {
     if (y == 0.0) return a.e;
     const auto g = [&](double t) {
@@ -260,7 +260,7 @@ struct Fan {
   [[nodiscard]] double c2_at(double y, double e) const noexcept {
     return sound_speed2(m, a.rho * std::exp(y), e, deviator(y), plastic);
   }
-  /// Step 3 (NOTES 1): u at y by quadrature of c (nested in the energy quadrature).
+  /// Step 3 (MODEL.md section 1): u at y by quadrature of c (nested in the energy quadrature).
   [[nodiscard]] double velocity(double y) const {
     if (y == 0.0) return a.u;
     const auto c = [&](double t) { return std::sqrt(c2_at(t, energy(t))); };  // NaN if c^2 < 0: caught by callers
@@ -352,7 +352,7 @@ struct ChebRule {
 /// c), as a function of y = ln(rho/rho_a) in [y_limit, 0]: (e, u) on composite Chebyshev-Lobatto panels
 /// (ChebRule), built lazily outwards from y = 0 as queries need them, then evaluated by barycentric
 /// interpolation. On each panel [y_e, y_s] (y_e < y_s <= 0), with the running integrals at y_s,
-///   J(y) = J(y_s) + int_{y_s}^{y} g,  g = exp(-phi) (A - s)/rho,  e = exp(phi) (e_a + J)   (NOTES 1),
+///   J(y) = J(y_s) + int_{y_s}^{y} g,  g = exp(-phi) (A - s)/rho,  e = exp(phi) (e_a + J)   (MODEL.md section 1),
 ///   u(y) = u(y_s) + sign int_{y_s}^{y} c(y', e(y')) dy',
 // both integrals by the spectral integration matrix from the 17 nodal values (no nested quadrature:
 // the e-integrand depends on y only, and c on (y, e) at the same nodes). A panel is accepted when the
@@ -555,7 +555,7 @@ template <LinearEos E>
 class SideCurve {
  public:
   SideCurve(const Medium<E>& m, const ThermoState& k, Side side) : m_(m), k_(k), side_(side), sign_(family_sign(side)) {
-    // Step 0 (3.49; NOTES 2 item 10): yield densities; a state on the yield surface is yielded.
+    // Step 0 (3.49; MODEL.md 2.10): yield densities; a state on the yield surface is yielded.
     if (m_.plastic()) {
       const double sy = m_.s_yield();
       const bool yc = at_yield(m_, k_.s) && k_.s <= 0.0;  // yielded in compression (both when s_y = 0)

@@ -1,5 +1,5 @@
 // ep1d/harness/bench.hpp — the headline performance figures behind `ep1d bench` and
-// reports/performance.md (issue 8), timed with std::chrono on one thread.
+// reports/performance.md, timed with std::chrono on one thread.
 //
 // The configurations here are shared with the Google Benchmark suite (verification/bench/) and the
 // allocation test (verification/perf/), so every figure names the same scene, state and options.
@@ -45,7 +45,7 @@ struct RiemannBenchCase {
 [[nodiscard]] std::vector<RiemannBenchCase> riemann_bench_cases();
 
 /// Scenes of the suite, built from verification/scenes/*.json (scenes_dir) with cells total:
-///   piston               piston.json: copper, single material, plastic (the issue's anchor scene)
+///   piston               piston.json: copper, single material, plastic (the authors' anchor scene)
 ///   piston-elastic       the same with Y0 = 3e12 Pa (strength, never yields: the elastic kernels)
 ///   piston-fluid         the same with mu = 0, Y0 = 0 (Hydrodynamic: no deviator work at all)
 ///   piston-two-material  piston split at x = 0.5 into copper | copper' (Hugoniot slope 1 + 1e-9
@@ -121,7 +121,7 @@ struct BenchResult {
 /// callgrind_json exists: ctest/callgrind-cell-step.sh output) the instruction counts.
 [[nodiscard]] std::string performance_report(const BenchResult& r, const std::string& callgrind_json);
 
-// ---- The authors' anchor (issue 8), measured on this machine ----------------------------------
+// ---- The authors' anchor, measured on this machine ----------------------------------
 inline constexpr double kAnchorNsPerCellStep = 460.0;          ///< Fortran WENO3+RK3+HLLC-EP, piston N = 400
 inline constexpr double kAnchorInstructionsPerCellStep = 5000.0;  ///< 1.15e9 Ir / (400 x 573)
 inline constexpr double kTargetInstructionsPerCellStep = 1000.0;

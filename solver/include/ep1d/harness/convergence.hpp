@@ -6,7 +6,7 @@
 // "Procedure for estimation and reporting of uncertainty due to discretization in CFD
 // applications", J. Fluids Eng. 130 (2008) 078001 (eqs. 1-10: the observed order for
 // non-constant refinement ratios by fixed-point iteration, the extrapolated value, GCI_fine,
-// and the sign of the convergence ratio). NOTES.md section 2 item 9 (Table 5.1 normalisation).
+// and the sign of the convergence ratio). MODEL.md section 2 item 9 (Table 5.1 normalisation).
 #pragma once
 
 #include <span>

@@ -13,7 +13,7 @@
 // frame: each coarse cell owns a mass interval [m_a, m_b], and the fine cells overlapping it (with
 // partial overlaps weighted by the overlapping mass) give its reference value: rho = total mass /
 // total volume (so the projection conserves mass), u, p, s_xx, sigma mass-weighted means (u is then
-// the conservative momentum average). NOTES section 2 item 9: "coarse cells compared with the
+// the conservative momentum average). MODEL.md section 2 item 9: "coarse cells compared with the
 // mass-weighted average of the fine cells they contain". A fine cell cut by a coarse-cell face
 // (non-integer refinement ratios) contributes the integral of the average-preserving parabola
 // through it and its two neighbours of the same material (specific volume for rho), so the

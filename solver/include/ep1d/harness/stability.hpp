@@ -1,5 +1,5 @@
 // ep1d/harness/stability.hpp — robustness measurements of one scheme run (the hard scenes,
-// verification/scenes/hard/*.json, issue 7) and the reports/stability.md section.
+// verification/scenes/hard/*.json) and the reports/stability.md section.
 //
 // A run either reaches t_end or stops on a PhysicsError (the documented blow-up diagnostic: cell,
 // step, t). For a run that reaches t_end: every output value finite, minimum density and cell size,

@@ -5,7 +5,7 @@
 // Normalisations (named):
 //   absolute  L1 = sum |e| dx, L2 = sqrt(sum e^2 dx), Linf = max |e| (volume-weighted, SI units);
 //             "relative" divides by the same norm of the reference.
-//   paper     Table 5.1 of the paper (NOTES section 2 item 9): L1 = mean over cells of |e| / scale,
+//   paper     Table 5.1 of the paper (MODEL.md section 2 item 9): L1 = mean over cells of |e| / scale,
 //             Linf = max |e| / scale, scale = rho0 for rho, max |ref| for the other fields.
 // The default is `paper` for a scene with smooth (non-constant) initial data, `absolute` otherwise.
 #pragma once

@@ -13,7 +13,7 @@
 //               "stress_update": NAME, "cfl": NUMBER in (0, 1]}   (all optional: Options{} defaults)}
 //   F: a number, or the smooth form {"mean": a, "amplitude": b, "wavelength": L > 0, "phase": phi}
 //      meaning a + b sin(2 pi x / L + phi) (phase optional, default 0); used by accuracy.json (5.1).
-//      Cell averages of the sine form are taken by Gauss quadrature (NOTES item 12).
+//      Cell averages of the sine form are taken by Gauss quadrature (MODEL.md 2.12).
 //   B: {"type": "periodic" | "wall" | "free" | "transmissive"} or {"type": "piston", "u": NUMBER}.
 //      periodic must be on both sides or neither.
 // Two material keys with identical parameters are one material to the interface marker (4.16).

@@ -2,7 +2,7 @@
 // improves on).
 //
 // References: J. Cheng (2016), Appl. Math. Mech. 37(11) 1517-1538 (paper ref. [12]); the algorithm
-// as reconstructed in NOTES.md section 3. One HLLC wave per side (elastic speeds); the deviator is
+// as reconstructed in MODEL.md section 3. One HLLC wave per side (elastic speeds); the deviator is
 // carried through the star region linearly and clamped with each side's own yield strength.
 // Algebra gives p*_l = p*_r always (the pressure-continuity assumption the paper removes), so
 // sigma* = s* - p* jumps at the contact whenever s*_l != s*_r (e.g. Cu/Al both at yield).
@@ -23,23 +23,23 @@ template <LinearEos EL, LinearEos ER>
 [[nodiscard]] EP1D_INLINE RiemannResult hllce_solve(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
                                         SpeedPair speeds) noexcept {
   RiemannResult out;
-  // Step 1 (NOTES 3.1): wave speeds and mass fluxes A_K = rho_K (lambda_K - u_K).
+  // Step 1 (MODEL.md 3.1): wave speeds and mass fluxes A_K = rho_K (lambda_K - u_K).
   const double a_l = l.rho * (speeds.lambda_left - l.u);
   const double a_r = r.rho * (speeds.lambda_right - r.u);
 
-  // Step 2 (NOTES 3.2): linear deviator in the star region, clamped with each side's own Y0.
+  // Step 2 (MODEL.md 3.2): linear deviator in the star region, clamped with each side's own Y0.
   const double s_bar = (r.s - l.s) / (a_l - a_r);
   const double s_l = ml.strength ? radial_return(l.s + a_l * s_bar, ml.Y0) : 0.0;
   const double s_r = mr.strength ? radial_return(r.s + a_r * s_bar, mr.Y0) : 0.0;
   const double x_l = (s_l - l.s) / a_l;
   const double x_r = (s_r - r.s) / a_r;
 
-  // Step 3 (NOTES 3.3): contact velocity and the (continuous) star pressure.
+  // Step 3 (MODEL.md 3.3): contact velocity and the (continuous) star pressure.
   const double u_star = (r.p - l.p + a_l * (l.u - x_l) - a_r * (r.u - x_r)) / (a_l - a_r);
   const double p_l = l.p + a_l * (u_star + x_l - l.u);
   const double p_r = r.p + a_r * (u_star + x_r - r.u);
 
-  // Step 4 (NOTES 3.4): flux on side K is (0, p*_K - s*_K, (p*_K - s*_K) u*); densities from the
+  // Step 4 (MODEL.md 3.4): flux on side K is (0, p*_K - s*_K, (p*_K - s*_K) u*); densities from the
   // mass jump rho*_K (lambda_K - u*) = A_K.
   const double rho_l = a_l / (speeds.lambda_left - u_star);
   const double rho_r = a_r / (speeds.lambda_right - u_star);

@@ -3,7 +3,7 @@
 //
 // References: Liu, Cheng & Li (2019), sections 3.5-3.6 ("the paper"): (3.33)-(3.37) predictor,
 // (3.45)-(3.60) yield state behind an elastic precursor, (3.61)-(3.93) corrector, summary 3.6.
-// Resolutions of the paper's typos (NOTES.md section 2): item 1 (sign of u-tilde: the summary's),
+// Resolutions of the paper's typos (MODEL.md section 2): item 1 (sign of u-tilde: the summary's),
 // item 2 (case-4 ordering: precursors outermost), item 7 (the Hugoniot also on the tension branch),
 // item 10 (a state within round-off of the yield surface counts as yielded).
 //
@@ -93,7 +93,7 @@ namespace mhllcep_detail {
 }
 
 /// The state behind an elastic precursor that takes K to the yield surface (3.45)-(3.60), with the
-/// summary's signs (NOTES section 2 item 1). `side` = -1 for a left (1-)wave, +1 for a right (3-)wave.
+/// summary's signs (MODEL.md section 2 item 1). `side` = -1 for a left (1-)wave, +1 for a right (3-)wave.
 /// Returns the yield state and the precursor speed (3.50).
 struct YieldState {
   State w;

@@ -3,7 +3,7 @@
 //
 // References: the paper, (3.37), (3.63), (3.77), (3.85): lambda_l = min(u_l - c_l, u_r - c_r, 0),
 // lambda_r = max(u_l + c_l, u_r + c_r, 0), with the elastic c of (3.5) evaluated at the states
-// that bound the star region. NOTES.md section 2 item 8.
+// that bound the star region. MODEL.md section 2 item 8.
 //
 //   paper          elastic c at both states, 0 inside min/max                   (default)
 //   plastic-aware  as paper, but c_pl (no shear term) for a state on the yield surface

@@ -2,12 +2,12 @@
 // time integrators.
 //
 // References: the paper, section 4: (4.2) nodes move with u*; (4.4)-(4.5) the semi-discrete
-// finite-volume form with the Lagrangian flux F = (0, -sigma*, -sigma* u*) (NOTES section 1);
+// finite-volume form with the Lagrangian flux F = (0, -sigma*, -sigma* u*) (MODEL.md section 1);
 // (4.7)-(4.8) characteristic reconstruction (scheme/reconstruction.hpp); (4.15) the deviator rate
 // ds/dt = (4/3) mu (u*_{i+1/2} - u*_{i-1/2}) / dx_i; (4.16)-(4.18) ghost cells at material
-// interfaces; (4.19)-(4.21) the Shu-Osher SSPRK3 (TVD-RK3) stages with the indices of NOTES
+// interfaces; (4.19)-(4.21) the Shu-Osher SSPRK3 (TVD-RK3) stages with the indices of MODEL.md
 // item 4, nodes advanced with the same weights and the radial return (3.40) after every stage.
-// NOTES section 7 (time step from min_i dx_i / c_i; no allocation in the step loop).
+// MODEL.md section 7 (time step from min_i dx_i / c_i; no allocation in the step loop).
 //
 // Named choices (core/options.hpp): Riemann solver and wave speeds; reconstruction first-order /
 // weno3 with weights js / z / liu / liu-relative / z4 / z-squared in characteristic, characteristic-s
@@ -25,7 +25,7 @@
 // - A reconstructed face state with rho <= 0 or a non-finite value falls back to the cell average
 //   for that cell (first order there); a reconstructed |s| beyond 2 Y0 / 3 is returned to the yield
 //   surface (3.40) before the Riemann solver sees it.
-// - HLLCE's sigma* may jump at a contact (NOTES section 3 item 4): each cell takes the stress on
+// - HLLCE's sigma* may jump at a contact (MODEL.md section 3 item 4): each cell takes the stress on
 //   its own side of the contact, so HLLCE conserves momentum only where sigma*_l = sigma*_r.
 #pragma once
 
@@ -57,7 +57,7 @@ inline constexpr ShuOsherStage kEuler[1] = {{0.0, 1.0}};
 /// Step 2: when the elastic path to that u* crosses the yield surface from inside, an elastic
 /// precursor to the yield state (3.45)-(3.60) first, then the same relation from the yield state
 /// with the corrector's speed (3.85). Exact for a release that is a single elastic shock-like
-/// wave; for a rarefaction it is MHLLCEP's approximation (NOTES item 7).
+/// wave; for a rarefaction it is MHLLCEP's approximation (MODEL.md 2.7).
 template <LinearEos E>
 [[nodiscard]] inline double free_surface_velocity(const Medium<E>& m, const State& w, WaveSpeeds strategy) noexcept {
   const double c = signal_speed(m, w, strategy);

@@ -2,7 +2,7 @@
 // energy, deviatoric stress and a material marker. Structure of arrays.
 //
 // References: the paper, section 4 ((4.3): cell averages; (4.10): V_i = x_{i+1/2} - x_{i-1/2};
-// (4.16): the material marker Mrk); NOTES.md section 2 item 12 (third-order initial data: cell
+// (4.16): the material marker Mrk); MODEL.md section 2 item 12 (third-order initial data: cell
 // averages of rho, rho u, rho E and s by Gauss quadrature).
 //
 // Storage is integrated over the cell (mass m_i, momentum m_i u_i, energy m_i E_i), so the update
@@ -39,7 +39,7 @@ struct Mesh {
 };
 
 /// Nodes uniform within each layer; cell averages exact for constant data and by 5-point
-/// Gauss-Legendre quadrature of (rho, rho u, rho E, s) for the sine form (NOTES item 12; the
+/// Gauss-Legendre quadrature of (rho, rho u, rho E, s) for the sine form (MODEL.md 2.12; the
 /// quadrature error, O(dx^10) relative, is far below the scheme's). Validates every cell's
 /// state (io-independent checks: rho > 0, c^2 > 0, |s| within yield) and throws InputError naming
 /// "layers[k].initial" for a bad one.

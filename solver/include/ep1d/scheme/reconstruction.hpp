@@ -2,14 +2,14 @@
 //
 // References: the paper, section 4.1.1 ((4.7)-(4.8): W = L Q, Q_face = R W_face, with L and R the
 // left and right eigenvectors of the Jacobian J(Q) (3.3) of cell i), (3.4)-(3.5) (eigenvalues,
-// c), ref. [13] (Liu, Shen, Chen & Zeng 2018, the indicators); NOTES.md section 4 (the three WENO3
+// c), ref. [13] (Liu, Shen, Chen & Zeng 2018, the indicators); MODEL.md section 4 (the three WENO3
 // variants, their eps and powers), section 2 item 13 ((3.3) row 4 corrected; eigenvectors checked
 // numerically, never trusted as printed: verification/scheme/reconstruction_test.cpp). The `z4` weights
 // (weno3_z4) are ep1d's own, after Borges, Carmona, Costa & Don (2008, WENO-Z) and Baeza, Buerger,
 // Mulet & Zorio (2024, arXiv:2402.02300: an extra node used only in the weights).
 //
-// Q = (rho, rho u, rho E, s) with E = e + u^2/2 (NOTES section 1). The eigenvectors are built in
-// the primitive variables V = (rho, u, p, s), where the system is (NOTES item 13)
+// Q = (rho, rho u, rho E, s) with E = e + u^2/2 (MODEL.md section 1). The eigenvectors are built in
+// the primitive variables V = (rho, u, p, s), where the system is (MODEL.md 2.13)
 //   rho_t + u rho_x + rho u_x = 0,   u_t + u u_x + (p_x - s_x)/rho = 0,
 //   p_t + u p_x + rho S^2 u_x = 0,   s_t + u s_x - (4/3) mu u_x = 0,
 // S^2 = a^2 - B s / rho^2 (plastic_sound_speed2), c^2 = S^2 + 4 mu / (3 rho), and mapped to Q with
@@ -28,7 +28,7 @@
 
 namespace ep1d::scheme {
 
-// ---- WENO3 (NOTES section 4) ------------------------------------------------------------------
+// ---- WENO3 (MODEL.md section 4) ------------------------------------------------------------------
 
 /// u_{i+1/2}^- from (u_{i-1}, u_i, u_{i+1}); the mirror (u_{i+1}, u_i, u_{i-1}) gives u_{i-1/2}^+.
 /// Candidates p0 = (3u_i - u_{i-1})/2, p1 = (u_i + u_{i+1})/2, ideal weights d0 = 1/3, d1 = 2/3.
@@ -319,7 +319,7 @@ template <WenoWeights W>
   return {u0 + d.minus, u0 + d.plus};
 }
 
-// ---- The eigensystem of J (3.3)-(3.8), corrected per NOTES item 13 ----------------------------
+// ---- The eigensystem of J (3.3)-(3.8), corrected per MODEL.md 2.13 ----------------------------
 
 using Vec4 = Eigen::Matrix<double, 4, 1>;
 using Mat4 = Eigen::Matrix<double, 4, 4>;
@@ -340,7 +340,7 @@ template <LinearEos E, class Q4>
   return {rho, u, pressure(m.eos, rho, e), q[3]};
 }
 
-/// J(Q) of (3.3) with row 4 as in NOTES item 13: (4 mu u / (3 rho), -4 mu / (3 rho), 0, u).
+/// J(Q) of (3.3) with row 4 as in MODEL.md 2.13: (4 mu u / (3 rho), -4 mu / (3 rho), 0, u).
 /// Gamma = B / rho; "dp/drho" of (3.3) is the derivative at constant e, A' + B' e; h = E + (p - s)/rho.
 template <LinearEos E>
 [[nodiscard]] inline Mat4 jacobian(const Medium<E>& m, const State& w) noexcept {

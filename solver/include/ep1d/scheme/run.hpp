@@ -1,6 +1,6 @@
 // ep1d/scheme/run.hpp — run a Scene to t_end: the time loop, the conservation ledger, timing.
 //
-// References: the paper, section 4.2 (time step) and section 5 (the scenes); NOTES section 7
+// References: the paper, section 4.2 (time step) and section 5 (the scenes); MODEL.md section 7
 // (dt = cfl min_i dx_i / c_i). The last step is shortened to land exactly on t_end.
 #pragma once
 

@@ -2,7 +2,7 @@
 // scheme options. The run-time description a JSON scene file (verification/scenes/*.json) parses
 // into (io/scene_json.hpp); the scheme (scheme/run.hpp) runs it.
 //
-// References: the paper, section 5 (the test problems); NOTES.md section 5 (their completed setups),
+// References: the paper, section 5 (the test problems); MODEL.md section 5 (their completed setups),
 // section 2 item 12 (smooth initial data as cell averages by Gauss quadrature).
 #pragma once
 
