@@ -34,10 +34,11 @@ if(EP1D_SANITIZE)
   target_compile_definitions(ep1d_flags INTERFACE EP1D_CHECKED=1)
 endif()
 
+# Three floors: the physics library (solver/), the harness library and the CLI on it
+# (verification/harness, verification/cli), and the suites that test both (verification/suites).
 add_subdirectory(solver)
-
 if(EP1D_BUILD_TESTS)
   enable_testing()
   include(${PROJECT_SOURCE_DIR}/ctest/Ep1dTesting.cmake)
-  add_subdirectory(verification)
 endif()
+add_subdirectory(verification)

@@ -39,7 +39,7 @@ function(ep1d_add_gtest target)
     set(ARG_TIMEOUT 60)
   endif()
   add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE ep1d::lib ep1d_test_support GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ep1d::harness ep1d_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     EP1D_SCENES_DIR="${EP1D_SCENES_DIR}" EP1D_GOLDEN_DIR="${EP1D_GOLDEN_DIR}" EP1D_FAMILIES_DIR="${EP1D_FAMILIES_DIR}"
     EP1D_CLI="$<TARGET_FILE:ep1d>")

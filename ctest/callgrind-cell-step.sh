@@ -12,7 +12,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ep1d="$root/build/release/solver/ep1d"
+ep1d="$root/build/release/ep1d"
 scene="$root/verification/scenes/piston.json"
 out="$root/reports/data/callgrind.json"
 max=""

@@ -1,17 +1,18 @@
-# The verification suite mirrors solver/src: one folder per library component, each with its own
-# CMakeLists.txt registering its GoogleTest executables (ctest/Ep1dTesting.cmake).
-add_library(ep1d_test_support INTERFACE)
-target_include_directories(ep1d_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# verification/: the harness library (harness/), the ep1d CLI (cli/), the test suites (suites/,
+# mirroring solver/src and the harness), the Google Benchmark suite (bench/), the libFuzzer
+# targets (fuzz/), and the data they run: scenes/ and families/.
+add_subdirectory(harness)
+add_subdirectory(cli)
 
-# The fuzz build (the `fuzz` preset: clang, sanitizers, libFuzzer) builds only the fuzz targets.
+# The fuzz build (the `fuzz` preset: clang, sanitizers, libFuzzer) builds only the fuzz targets
+# beside the libraries and the CLI.
 option(EP1D_FUZZ "Build the libFuzzer targets (verification/fuzz) instead of the test suites" OFF)
 if(EP1D_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
 
-foreach(component core io riemann exact scheme harness app robustness bench perf)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
-endforeach()
+if(EP1D_BUILD_TESTS)
+  add_subdirectory(suites)
+endif()
+add_subdirectory(bench)

@@ -387,7 +387,7 @@ struct LagrangianScheme::Impl {
           // characteristic-s: s_xx component-wise. Recombined from the characteristic fields, a
           // stencil uniform at the yield surface gets faces on both sides of it; the radial return
           // clips only those beyond, biasing the faces towards elastic states (the piston's
-          // precursor plateau deficit, verification/scheme/convergence_test.cpp).
+          // precursor plateau deficit, verification/suites/scheme/convergence_test.cpp).
           const double ns = z4_noise_floor(b.rho * b.c * b.c);
           if constexpr (uniform && four) {
             minus.s = four_point<W>(qp[3], q0[3], qm[3], qm2[3], ns);

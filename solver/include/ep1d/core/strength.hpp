@@ -46,7 +46,7 @@ using Strength = std::variant<Hydrodynamic, ElasticPerfectlyPlastic, HypoElastic
 /// terms through z^13/13 leave a remainder below 2^-56 / 15 relative, so the result is as accurate as
 /// std::log of the ratio, and more so near 1: no rounding of rho_to / rho_from (whose error, times
 /// (4/3) mu, was the mu eps scale of the log law). About a third of std::log's cost (the scheme calls
-/// it twice per face). verification/core/strength_test.cpp checks it against long-double log.
+/// it twice per face). verification/suites/core/strength_test.cpp checks it against long-double log.
 [[nodiscard]] inline double log_ratio(double to, double from) noexcept {
   const double z = (to - from) / (to + from);
   if (!(std::abs(z) <= 0.0625)) return std::log(to / from);  // also NaN and non-positive inputs

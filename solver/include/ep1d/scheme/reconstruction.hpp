@@ -4,7 +4,7 @@
 // left and right eigenvectors of the Jacobian J(Q) (3.3) of cell i), (3.4)-(3.5) (eigenvalues,
 // c), ref. [13] (Liu, Shen, Chen & Zeng 2018, the indicators); MODEL.md section 4 (the three WENO3
 // variants, their eps and powers), section 2 item 13 ((3.3) row 4 corrected; eigenvectors checked
-// numerically, never trusted as printed: verification/scheme/reconstruction_test.cpp). The `z4` weights
+// numerically, never trusted as printed: verification/suites/scheme/reconstruction_test.cpp). The `z4` weights
 // (weno3_z4) are ep1d's own, after Borges, Carmona, Costa & Don (2008, WENO-Z) and Baeza, Buerger,
 // Mulet & Zorio (2024, arXiv:2402.02300: an extra node used only in the weights).
 //
@@ -95,7 +95,7 @@ template <WenoWeights W>
 ///    does not cross it is not, so (tau / (beta + kappa S))^2 ~ (4 / kappa)^2 = 1.6e5 against O(10)
 ///    for the crossing one: the crossing candidate keeps a weight of about 1e-4 (power 1 would leave
 ///    2.5 %, enough to unload a plastic region behind a strong shock: Wilkins' s_xx).
-/// kappa and the power were chosen by measurement (verification/scheme/convergence_test.cpp):
+/// kappa and the power were chosen by measurement (verification/suites/scheme/convergence_test.cpp):
 /// kappa = 1e-3 loses Table 5.1's order at the coarse levels, 1e-1 limits weak fronts too little.
 /// One absolute term: `noise` = (1e-10 x the field's natural scale)^2 is added to the floor, so
 /// that differences at the round-off level of the data (1e-16 of the scale) see the ideal weights.

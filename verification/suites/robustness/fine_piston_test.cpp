@@ -35,7 +35,7 @@ TEST(FinePiston, N20000RunsStablyAndConverges) {
     // 50x finer. Measured L1 ratios N = 400 / N = 20000: rho 17.6, u 21.5, p 17.7, sigma 17.1
     // (observed order ~0.75, as the piston's convergence study at coarser N), s_xx 6.4 (order 0.47:
     // the plastic wave's s_xx converges slowest, cf. 0.61 for the free release in
-    // verification/scheme/exact_comparison_test.cpp). Asserted: at least 10x, and 4x for s_xx.
+    // verification/suites/scheme/exact_comparison_test.cpp). Asserted: at least 10x, and 4x for s_xx.
     EXPECT_LE(fine.l1_rel[k], coarse.l1_rel[k] / (k == 3 ? 4.0 : 10.0)) << names[k];
     // Overshoot at the shock does not grow with refinement (it is a fraction of the jump).
     EXPECT_LE(fine.overshoot[k], std::max(1.5 * coarse.overshoot[k], 2e-3)) << names[k];

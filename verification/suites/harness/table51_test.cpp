@@ -127,7 +127,7 @@ TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
 }
 
 TEST(Table51, CharacteristicLiuRelativeKeepsItsMeasuredOrders) {
-  // scheme.weights=liu-relative (eps relative to the stencil; verification/scheme/convergence_test.cpp
+  // scheme.weights=liu-relative (eps relative to the stencil; verification/suites/scheme/convergence_test.cpp
   // for why it was tried): it FAILS the required bounds here and is recorded, not proposed. Measured
   // L1 orders rho 2.48, 2.54, 1.85 and s_xx 2.48, 2.53, 1.85 for N = 50 -> 400, Linf 2.07, 2.78, 0.64
   // (rho and s_xx alike); N = 400 errors rho 2.90e-6, s_xx 3.09e-5 (the paper: 2.25e-7, 2.39e-6).

@@ -14,7 +14,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/golden.hpp"
 #include "ep1d/harness/golden_diff.hpp"
-#include "ep1d/io/provenance.hpp"
+#include "ep1d/harness/provenance.hpp"
 
 namespace ep1d::cli {
 namespace {
@@ -105,7 +105,7 @@ int approve(const Dirs& d, std::span<const std::string> selection, const std::st
     out << io::Json{{"at", doc["golden"]["approved_at"]},
                     {"id", e.id},
                     {"reason", reason},
-                    {"git_sha", io::provenance().git_sha},
+                    {"git_sha", harness::provenance().git_sha},
                     {"scene_digest", doc["golden"]["scene_digest"]}}
                .dump()
         << "\n";

@@ -1,11 +1,11 @@
-// ep1d/io/provenance.hpp — what produced an output: recorded in every output, golden and report.
+// ep1d/harness/provenance.hpp — what produced an output: recorded in every output, golden and report.
 #pragma once
 
 #include <string>
 
 #include "ep1d/io/json_reader.hpp"
 
-namespace ep1d::io {
+namespace ep1d::harness {
 
 struct Provenance {
   std::string git_sha;     ///< HEAD of the source tree at run time ("unknown" outside a checkout)
@@ -17,9 +17,9 @@ struct Provenance {
 
 /// Computed once per process (asks git in the source tree the library was configured from).
 [[nodiscard]] const Provenance& provenance();
-[[nodiscard]] OrderedJson to_json(const Provenance& p);
+[[nodiscard]] io::OrderedJson to_json(const Provenance& p);
 
 /// The source tree the library was configured from (for default paths: scenes, golden, reports).
 [[nodiscard]] std::string source_dir();
 
-}  // namespace ep1d::io
+}  // namespace ep1d::harness

@@ -1,4 +1,4 @@
-#include "ep1d/io/provenance.hpp"
+#include "ep1d/harness/provenance.hpp"
 
 #include <array>
 #include <cstdio>
@@ -16,7 +16,7 @@
 #define EP1D_VERSION "0"
 #endif
 
-namespace ep1d::io {
+namespace ep1d::harness {
 namespace {
 
 std::string run_git(const std::string& args) {
@@ -47,11 +47,11 @@ const Provenance& provenance() {
   return p;
 }
 
-OrderedJson to_json(const Provenance& p) {
-  return OrderedJson{{"git_sha", p.git_sha}, {"git_dirty", p.git_dirty}, {"compiler", p.compiler},
+io::OrderedJson to_json(const Provenance& p) {
+  return io::OrderedJson{{"git_sha", p.git_sha}, {"git_dirty", p.git_dirty}, {"compiler", p.compiler},
                      {"build_type", p.build_type}, {"ep1d_version", p.version}};
 }
 
 std::string source_dir() { return EP1D_SOURCE_DIR; }
 
-}  // namespace ep1d::io
+}  // namespace ep1d::harness

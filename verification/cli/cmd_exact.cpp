@@ -8,7 +8,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/io/model_json.hpp"
-#include "ep1d/io/provenance.hpp"
+#include "ep1d/harness/provenance.hpp"
 #include "ep1d/io/scene_json.hpp"
 
 namespace ep1d::cli {
@@ -50,7 +50,7 @@ int cmd_exact(std::span<const std::string> argv) {
   cells["material"] = ex.cells.material;
   out["cells"] = cells;
   out["nodes"] = {{"x", ex.node_x}, {"u", ex.node_u}};
-  out["provenance"] = io::to_json(io::provenance());
+  out["provenance"] = harness::to_json(harness::provenance());
   const std::string text = out.dump() + "\n";
   if (const auto o = args.value("out"))
     io::write_file_atomic(*o, text);

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "ep1d/core/error.hpp"
-#include "ep1d/io/provenance.hpp"
+#include "ep1d/harness/provenance.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "ep1d/scheme/run.hpp"
 
@@ -119,7 +119,7 @@ io::Json produce_golden(const GoldenEntry& entry, const std::string& reason) {
                    {"cells", result.mesh.cells()},
                    {"approved_at", utc_now()},
                    {"reason", reason}};
-  out["provenance"] = io::Json::parse(io::to_json(io::provenance()).dump());
+  out["provenance"] = io::Json::parse(to_json(provenance()).dump());
   return out;
 }
 

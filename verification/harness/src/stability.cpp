@@ -82,7 +82,7 @@ StabilityOutcome assess_stability(const scheme::Scene& scene) {
   o.min_rho = c.rho.empty() ? kNaN : *std::min_element(c.rho.begin(), c.rho.end());
   o.min_dx = c.dx.empty() ? kNaN : *std::min_element(c.dx.begin(), c.dx.end());
 
-  // Conservation, as in verification/scheme/conservation_test.cpp: mass relative to itself;
+  // Conservation, as in verification/suites/scheme/conservation_test.cpp: mass relative to itself;
   // momentum and energy net of the boundary ledger, relative to the largest term.
   o.mass_defect_rel = (r.final.mass - r.initial.mass) / r.initial.mass;
   const double p_scale = std::max({std::abs(r.initial.momentum), std::abs(r.final.momentum),
@@ -181,7 +181,7 @@ std::string stability_report(const std::string& scenes_dir, unsigned threads) {
         " *overshoot* is how far the run leaves the exact solution's range, as a fraction of that range (the"
         " largest over ρ, u, p, s_xx, σ). Conservation defects: mass relative to itself, momentum and energy net"
         " of the boundary ledger relative to the largest term. The pass/fail bounds are in"
-        " `verification/robustness/`.\n\n"
+        " `verification/suites/robustness/`.\n\n"
      << stability_table(outcomes);
   return md.str();
 }

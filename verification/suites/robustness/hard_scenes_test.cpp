@@ -47,7 +47,7 @@ void expect_stable(const StabilityOutcome& o) {
   EXPECT_EQ(o.mass_defect_rel, 0.0);
   // Momentum and energy: round-off, growing like eps * steps; measured <= 6e-14 on the N = 400
   // scenes (<= 1300 steps) and 3.0e-13 on the long Wilkins run (5442 steps). 1e-12 as in
-  // verification/scheme/conservation_test.cpp: a missing boundary term of one step is ~1e-3.
+  // verification/suites/scheme/conservation_test.cpp: a missing boundary term of one step is ~1e-3.
   EXPECT_LE(std::abs(o.momentum_defect_rel), 1e-12);
   EXPECT_LE(std::abs(o.energy_defect_rel), 1e-12);
 }

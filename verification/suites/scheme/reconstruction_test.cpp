@@ -111,7 +111,7 @@ TEST(Weno3, LiuRelativeIsScaleInvariant) {
 }
 
 TEST(Weno3, SmallJumpsAreLimitedOnlyWithTheRelativeEps) {
-  // The diagnosis of the piston's WENO3 orders (verification/scheme/convergence_test.cpp): the
+  // The diagnosis of the piston's WENO3 orders (verification/suites/scheme/convergence_test.cpp): the
   // characteristic amplitudes of the piston's waves are unit-free (~ du / (2c) ~ 1e-3), so the liu
   // weights' absolute eps = 1e-6 is comparable to or larger than the indicator 4 jump^2 and the weights
   // fall towards the linear ones: at the top of a step the face value overshoots by 4.5 % of the jump

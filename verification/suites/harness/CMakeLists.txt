@@ -1,0 +1,126 @@
+# The verification harness (verification/harness): the order engine, the golden differ, and the
+# campaign-level checks built on them — Table 5.1 and the goldens of every scene.
+ep1d_add_gtest(ep1d_harness_tests
+  SOURCES convergence_test.cpp families_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
+  LABELS unit convergence)
+
+# ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------
+# The refinement ladders run once each, as CTest fixtures; the assertions read their JSON.
+# Primitive-variable WENO3 reproduces the paper's table (MODEL.md section 2 item 9); the scene's own
+# characteristic-variable scheme runs too and is held to its measured orders.
+set(EP1D_STUDIES_DIR ${CMAKE_BINARY_DIR}/studies)
+file(MAKE_DIRECTORY ${EP1D_STUDIES_DIR})
+set(EP1D_LADDER 50,100,200,400,800)
+function(ep1d_accuracy_ladder_on name cells reference_cells labels timeout)
+  ep1d_add_cli_test(convergence.accuracy.${name}
+    COMMAND converge verification/scenes/accuracy.json --cells ${cells} --reference-cells ${reference_cells}
+            ${ARGN} --out ${EP1D_STUDIES_DIR}/accuracy-${name}.json
+    LABELS ${labels} TIMEOUT ${timeout})
+  set_tests_properties(convergence.accuracy.${name} PROPERTIES FIXTURES_SETUP accuracy_${name})
+endfunction()
+function(ep1d_accuracy_ladder name reference_cells labels timeout)
+  ep1d_accuracy_ladder_on(${name} ${EP1D_LADDER} ${reference_cells} "${labels}" ${timeout} ${ARGN})
+endfunction()
+ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
+ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
+ep1d_accuracy_ladder(primitive-8000 8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
+# The four-point weights (the variant that meets the shock scenes' order band) on the
+# paper's characteristic variables.
+ep1d_accuracy_ladder(characteristic-z4-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4)
+# The scale-invariant weights (a candidate for the shock scenes), recorded against the table.
+ep1d_accuracy_ladder(characteristic-liu-relative-2000 2000 "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
+# Every named choice at its design order on the smooth scene (MHLLCEP, characteristic variables and
+# the defaults unless named): ladders N = 50 ... 800 against N = 3200 (an integer ratio, 4 from the
+# finest level: at third order the reference's own error is 1/64 of the finest level's). Slow tier
+# (about 30 s each here, minutes under the sanitizers of the checked preset).
+ep1d_accuracy_ladder(smooth-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4)
+ep1d_accuracy_ladder(smooth-liu-3200 3200 "convergence;slow" 600 --set scheme.weights=liu)
+ep1d_accuracy_ladder(smooth-js-3200 3200 "convergence;slow" 600 --set scheme.weights=js)
+ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
+ep1d_accuracy_ladder(smooth-z4-primitive-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
+ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos)
+ep1d_accuracy_ladder(smooth-z4-uniform-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
+ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
+ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence;slow" 600)
+ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence;slow" 600 --set scheme.weights=z)
+ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
+ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
+ep1d_accuracy_ladder(smooth-first-order-3200 3200 "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
+# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: a
+# shorter ladder, N = 50, 100, 200 against N = 800 (the same ratio 4; about 3.5 min each).
+ep1d_accuracy_ladder_on(smooth-z4-exact-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact)
+ep1d_accuracy_ladder_on(smooth-z4-exact-shock-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock)
+set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 accuracy_smooth-z4-plastic-aware-3200
+    accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-800 accuracy_smooth-z4-exact-shock-800
+    accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
+    accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200
+    accuracy_smooth-z4-primitive-eos-3200 accuracy_smooth-z4-uniform-3200
+    accuracy_smooth-z4-rate-3200 accuracy_smooth-default-3200)
+list(JOIN EP1D_SMOOTH_FIXTURES ";" EP1D_SMOOTH_FIXTURES)
+
+ep1d_add_gtest(ep1d_table51_tests
+  SOURCES table51_test.cpp
+  LABELS convergence)
+target_compile_definitions(ep1d_table51_tests PRIVATE EP1D_STUDIES_DIR="${EP1D_STUDIES_DIR}")
+# Every Table 5.1 test needs the N = 2000 ladders; the finer-reference test needs the N = 8000 ladder
+# and is in the slow tier with it.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
+  "if(DEFINED ep1d_table51_tests_TESTS)\n"
+  "  set_tests_properties(\${ep1d_table51_tests_TESTS} PROPERTIES FIXTURES_REQUIRED \"accuracy_primitive-2000;accuracy_characteristic-2000;accuracy_characteristic-z4-2000\")\n"
+  "  foreach(t IN LISTS ep1d_table51_tests_TESTS)\n"
+  "    if(t MATCHES \"^SmoothOrders\\\\.\")\n"
+  "      set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED \"${EP1D_SMOOTH_FIXTURES}\" LABELS \"convergence;slow\")\n"
+  "    endif()\n"
+  "  endforeach()\n"
+  "  set_tests_properties(Table51.ThirdOrderAgainstAFinerReference PROPERTIES\n"
+  "    FIXTURES_REQUIRED \"accuracy_primitive-8000\" LABELS \"convergence;slow\")\n"
+  "  set_tests_properties(Table51.CharacteristicLiuRelativeKeepsItsMeasuredOrders PROPERTIES\n"
+  "    FIXTURES_REQUIRED \"accuracy_characteristic-liu-relative-2000\" LABELS \"convergence;slow\")\n"
+  "endif()\n")
+
+# ---- Scene families (verification/families, harness/families.hpp) ------------------------------
+# The default scheme on every member to N = 3200 (slow), and on the family's fast sample (fast tier):
+# each exits 1 when a member misses a criterion that the family file does not record as a shortfall.
+file(GLOB EP1D_FAMILY_FILES CONFIGURE_DEPENDS ${EP1D_FAMILIES_DIR}/*.json)
+foreach(family_file ${EP1D_FAMILY_FILES})
+  get_filename_component(family ${family_file} NAME_WE)
+  ep1d_add_cli_test(families.${family}.fast
+    COMMAND family check verification/families/${family}.json --tier fast --threads 2
+    LABELS convergence TIMEOUT 900)
+  ep1d_add_cli_test(families.${family}.full
+    COMMAND family check verification/families/${family}.json --tier full --threads 2
+            --out ${EP1D_STUDIES_DIR}/family-${family}.json
+    LABELS convergence slow TIMEOUT 2400)
+endforeach()
+
+# ---- Goldens of every scene (golden/README.md) ----------------------------------------------------
+file(GLOB EP1D_SCENE_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/*.json)
+foreach(scene_file ${EP1D_SCENE_FILES})
+  get_filename_component(scene ${scene_file} NAME_WE)
+  ep1d_add_cli_test(golden.${scene}
+    COMMAND golden check --variants mhllcep,hllce,mhllcep-first-order,hllce-first-order ${scene}
+    LABELS golden TIMEOUT 120)
+endforeach()
+ep1d_add_cli_test(golden.reference.wilkins
+  COMMAND golden check --variants reference wilkins
+  LABELS golden slow TIMEOUT 900)
+# The approve/check/list round trip and the differ's failure path, in a scratch golden folder.
+ep1d_add_cli_test(golden.cli.missing-golden-fails
+  COMMAND golden check --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden-dir piston/mhllcep
+  LABELS golden cli WILL_FAIL)
+ep1d_add_cli_test(golden.cli.approve-needs-reason
+  COMMAND golden approve piston/mhllcep --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/scratch-golden --reason " "
+  LABELS golden cli WILL_FAIL)
+
+# ---- The harness commands' contracts -------------------------------------------------------------
+ep1d_add_cli_test(cli.converge.cells-must-increase
+  COMMAND converge verification/scenes/piston.json --cells 200,100 LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.converge.one-reference-only
+  COMMAND converge verification/scenes/piston.json --cells 50,100 --reference exact --reference-cells 400 LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.exact.refuses-a-non-riemann-scene
+  COMMAND exact verification/scenes/wilkins.json LABELS cli WILL_FAIL)
+ep1d_add_cli_test(cli.exact.piston
+  COMMAND exact verification/scenes/piston.json --cells 50 LABELS cli PASS_REGEX "\"solver\":\"exact\"")
+ep1d_add_cli_test(cli.compare.impact-plastic
+  COMMAND compare verification/scenes/impact-plastic.json --cells 100 LABELS cli PASS_REGEX "\\| hllce \\|")
