@@ -13,6 +13,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/exact/exact.hpp"
+#include "wave_curve.hpp"  // private to solver/src/exact: white-box checks of the curves
 #include "ep1d/riemann/exact_adapter.hpp"
 #include "ep1d/riemann/riemann.hpp"
 #include "ep1d_test.hpp"

@@ -16,6 +16,7 @@
 #include <variant>
 
 #include "ep1d/core/eos.hpp"
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/core/strength.hpp"
 
@@ -89,6 +90,12 @@ decltype(auto) with_media(const Material& left, const Material& right, F&& f) {
 }
 
 /// The run-time description of a kernel view (for the few non-hot paths that need a Material).
+/// The primitive state with its specific internal energy (what the Riemann and exact solvers need).
+template <LinearEos E>
+[[nodiscard]] EP1D_INLINE ThermoState with_energy(const Medium<E>& m, const State& w) noexcept {
+  return {w.rho, w.u, w.p, w.s, internal_energy(m.eos, w.rho, w.p)};
+}
+
 template <LinearEos E>
 [[nodiscard]] Material to_material(const Medium<E>& m) {
   Strength strength = Hydrodynamic{};

@@ -3,7 +3,8 @@
 //
 // References: Liu, Cheng & Li (2019): (3.1) the Riemann problem, (3.18) u and sigma continuous at the
 // contact, (3.26), (3.45)-(3.59); solver/MODEL.md sections 1, 2 (items 1, 10), 6, 7.
-// The wave curves are in ep1d/exact/wave_curve.hpp.
+// The wave curves are private to solver/src/exact (wave_curve.hpp); their vocabulary is
+// ep1d/exact/waves.hpp.
 //
 // Method. Each side's wave curve is parametrised by the density behind its wave(s); along it sigma is
 // strictly decreasing in rho, u is monotone (left: increasing in sigma, right: decreasing). The
@@ -15,7 +16,7 @@
 // from the acoustic guess with the analytic G' = du_L/dsigma - du_R/dsigma, safeguarded by the bracket
 // it accumulates; each side's rho(sigma) is Newton on rho with the analytic slope of its piece (the
 // closed-form Hugoniot's derivative, or d sigma/d rho = -c^2 on a fan), warm-started from the previous
-// outer iterate; fans are Chebyshev panels built once per side (wave_curve.hpp, FanCurve), so a fan
+// outer iterate; fans are Chebyshev panels built once per side (solver/src/exact/wave_curve.hpp, FanCurve), so a fan
 // point costs one barycentric interpolation, not a quadrature. Tolerances: exact::Tolerances.
 //
 // Errors, not garbage: cavitation (the sides separate even at the tension end of both curves),
@@ -30,7 +31,7 @@
 #include "ep1d/core/eos.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
-#include "ep1d/exact/wave_curve.hpp"
+#include "ep1d/exact/waves.hpp"
 
 namespace ep1d::exact {
 

@@ -8,7 +8,7 @@
 
 namespace ep1d {
 
-/// Defined in src/exact: the exact solution's (u*, sigma*) and star states as a RiemannResult.
+/// The exact solution's (u*, sigma*) and star states as a RiemannResult.
 /// Throws PhysicsError when the problem has no solution in the model (cavitation, EOS singularity).
 [[nodiscard]] RiemannResult exact_riemann_result(const State& l, const State& r, const Material& ml,
                                                  const Material& mr);

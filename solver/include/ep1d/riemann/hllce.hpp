@@ -14,6 +14,7 @@
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/core/strength.hpp"
+#include "ep1d/riemann/exact_shock.hpp"
 #include "ep1d/riemann/riemann.hpp"
 #include "ep1d/riemann/wave_speeds.hpp"
 
@@ -59,19 +60,22 @@ template <LinearEos EL, LinearEos ER>
   return out;
 }
 
-/// HLLCE with the exact-shock strategy (defined in ep1d/exact). Each call runs a full exact Riemann
-/// solve (exact::solve_exact) before HLLCE itself: meant for verification, not a hot-loop path.
-[[nodiscard]] RiemannResult hllce_exact_shock(const State& l, const State& r, const Material& ml, const Material& mr);
-
+/// HLLCE behind the one Riemann signature; the wave-speed strategy picks the speeds at compile time
+/// (exact-shock: exact_shock_speeds, a full exact Riemann solve per call, for verification only). A
+/// run-time `WaveSpeeds` is dispatched once here onto the same compile-time paths.
 struct HllceSolver {
   static constexpr std::string_view name = "hllce";
   /// `Strategy`: WaveSpeeds, or WaveSpeedsTag<S> to fix it at compile time (wave_speeds.hpp).
   template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
   [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
                                                      const Medium<ER>& mr, Strategy strategy) const {
-    if (WaveSpeeds(strategy) == WaveSpeeds::exact_shock)
-      return hllce_exact_shock(l, r, to_material(ml), to_material(mr));
-    return hllce_solve(l, r, ml, mr, estimate_wave_speeds(l, r, ml, mr, strategy));
+    if constexpr (std::is_same_v<Strategy, WaveSpeeds>) {
+      return with_wave_speeds(strategy, [&](auto tag) { return (*this)(l, r, ml, mr, tag); });
+    } else if constexpr (Strategy::value == WaveSpeeds::exact_shock) {
+      return hllce_solve(l, r, ml, mr, exact_shock_speeds(l, r, to_material(ml), to_material(mr)));
+    } else {
+      return hllce_solve(l, r, ml, mr, estimate_wave_speeds(l, r, ml, mr, strategy));
+    }
   }
 };
 

@@ -12,7 +12,7 @@
 // contact u*. sigma*_l = sigma*_r by construction (3.18); p* and s* may jump at the contact.
 //
 // The wave speeds are a policy: `PaperSpeedPolicy` implements the `paper` and `plastic-aware`
-// strategies; ep1d/exact provides the `exact-shock` policy. A policy has
+// strategies, `ExactShockPolicy` (exact_shock.hpp) the `exact-shock` one. A policy has
 //   SpeedPair predictor(const State& l, const State& r) const;                 // step 1 speeds
 //   SpeedPair corrector(const State& l~, const State& r~, bool plastic_l, bool plastic_r) const;
 // and optionally (the exact-shock policy only)
@@ -26,23 +26,11 @@
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/core/strength.hpp"
+#include "ep1d/riemann/exact_shock.hpp"
 #include "ep1d/riemann/riemann.hpp"
 #include "ep1d/riemann/wave_speeds.hpp"
 
 namespace ep1d {
-
-/// Step 2's decisions for both sides, supplied by a speed policy that knows the exact wave
-/// structure (exact-shock). The paper's rule (summary 3.6 item 2: "inside the yield surface and the
-/// predicted deviator is not") cannot express an overdriven plastic shock (yield predicted, but no
-/// precursor: the single shock from L must be used) nor reverse yielding from a state on the opposite
-/// yield surface (at_yield(s_L), yet a precursor exists). A policy without `classification()` leaves
-/// Step 2 exactly as the paper has it (the same operations: the paper and plastic-aware paths are
-/// bit-identical).
-struct PlasticClassification {
-  bool plastic_left = false, plastic_right = false;      ///< an elastic precursor L -> L~ (R -> R~)
-  bool yielded_left = false, yielded_right = false;      ///< Step 3c keeps s~ (the paper's |s^_*| >= 2Y0/3)
-  bool compression_left = false, compression_right = false;  ///< direction of the precursor (3.48)
-};
 
 template <class P>
 concept ClassifyingSpeedPolicy = requires(const P& p) {
@@ -231,23 +219,23 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
   return out;
 }
 
-/// MHLLCEP behind the one Riemann signature (paper and plastic-aware strategies; exact-shock is
-/// provided by ep1d/exact through mhllcep_solve with its own policy).
-/// MHLLCEP with the exact-shock strategy (defined in ep1d/exact). Each call runs a full exact Riemann
-/// solve (exact::solve_exact: ~2-3 us shock-only, ~8-13 us with fans, Release) before MHLLCEP itself:
-/// meant for verification and references, not a hot-loop path.
-[[nodiscard]] RiemannResult mhllcep_exact_shock(const State& l, const State& r, const Material& ml,
-                                                const Material& mr);
-
+/// MHLLCEP behind the one Riemann signature. The wave-speed strategy picks the speed policy at
+/// compile time: `PaperSpeedPolicy` for paper and plastic-aware, `ExactShockPolicy` for exact-shock
+/// (a full exact Riemann solve per call, ~2-13 us: meant for verification and references, not a
+/// hot-loop path). A run-time `WaveSpeeds` is dispatched once here onto the same compile-time paths.
 struct MhllcepSolver {
   static constexpr std::string_view name = "mhllcep";
   /// `Strategy`: WaveSpeeds, or WaveSpeedsTag<S> to fix it at compile time (wave_speeds.hpp).
   template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
   [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
                                                      const Medium<ER>& mr, Strategy strategy) const {
-    if (WaveSpeeds(strategy) == WaveSpeeds::exact_shock)
-      return mhllcep_exact_shock(l, r, to_material(ml), to_material(mr));
-    return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER, Strategy>{ml, mr, strategy});
+    if constexpr (std::is_same_v<Strategy, WaveSpeeds>) {
+      return with_wave_speeds(strategy, [&](auto tag) { return (*this)(l, r, ml, mr, tag); });
+    } else if constexpr (Strategy::value == WaveSpeeds::exact_shock) {
+      return mhllcep_solve(l, r, ml, mr, exact_shock_policy(l, r, to_material(ml), to_material(mr)));
+    } else {
+      return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER, Strategy>{ml, mr, strategy});
+    }
   }
 };
 

@@ -40,12 +40,6 @@ struct RiemannResult {
   double lambda_precursor_right = kNaN;
 };
 
-/// Cell-side data the solvers need besides the primitive state: the specific internal energy.
-template <LinearEos E>
-[[nodiscard]] EP1D_INLINE ThermoState with_energy(const Medium<E>& m, const State& w) noexcept {
-  return {w.rho, w.u, w.p, w.s, internal_energy(m.eos, w.rho, w.p)};
-}
-
 /// One problem, dispatched at run time (not for hot loops).
 [[nodiscard]] RiemannResult solve_riemann(RiemannSolverKind kind, WaveSpeeds wave_speeds, const State& left,
                                           const State& right, const Material& left_material,

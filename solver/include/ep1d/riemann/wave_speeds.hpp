@@ -7,8 +7,8 @@
 //
 //   paper          elastic c at both states, 0 inside min/max                   (default)
 //   plastic-aware  as paper, but c_pl (no shear term) for a state on the yield surface
-//   exact-shock    from the exact wave curves at the exact star state (ep1d/exact; the two-shock
-//                  estimate); not computed here.
+//   exact-shock    from the exact wave curves at the exact star state (the two-shock estimate;
+//                  exact_shock.hpp, through the exact solver); not computed here.
 #pragma once
 
 #include <algorithm>
@@ -25,6 +25,19 @@ namespace ep1d {
 struct SpeedPair {
   double lambda_left;
   double lambda_right;
+};
+
+/// Step 2's decisions for both sides, supplied by a speed policy that knows the exact wave
+/// structure (exact-shock). The paper's rule (summary 3.6 item 2: "inside the yield surface and the
+/// predicted deviator is not") cannot express an overdriven plastic shock (yield predicted, but no
+/// precursor: the single shock from L must be used) nor reverse yielding from a state on the opposite
+/// yield surface (at_yield(s_L), yet a precursor exists). A policy without `classification()` leaves
+/// Step 2 exactly as the paper has it (the same operations: the paper and plastic-aware paths are
+/// bit-identical).
+struct PlasticClassification {
+  bool plastic_left = false, plastic_right = false;      ///< an elastic precursor L -> L~ (R -> R~)
+  bool yielded_left = false, yielded_right = false;      ///< Step 3c keeps s~ (the paper's |s^_*| >= 2Y0/3)
+  bool compression_left = false, compression_right = false;  ///< direction of the precursor (3.48)
 };
 
 /// Characteristic speed of one state for the chosen strategy: the elastic c, or for

@@ -1,5 +1,5 @@
-// The `exact-shock` wave-speed strategy for MHLLCEP and HLLCE: the two-shock estimate taken at the
-// exact star state.
+// The `exact-shock` wave-speed strategy for MHLLCEP and HLLCE (ep1d/riemann/exact_shock.hpp): the
+// two-shock estimate taken at the exact star state.
 //
 // References: the paper, (3.33)-(3.37) and (3.61)-(3.93) (where the speeds enter), its abstract's claim
 // "if the non-linear waves are only shocks, MHLLCEP is theoretically accurate"; MODEL.md section 2
@@ -14,14 +14,15 @@
 // has one wave per side, so its jump always starts at the initial state. A side without a wave
 // falls back to the characteristic speed u -+ c (the acoustic limit of the same formula).
 //
-// MHLLCEP additionally receives the exact plastic classification (mhllcep.hpp, PlasticClassification):
+// MHLLCEP additionally receives the exact plastic classification (wave_speeds.hpp, PlasticClassification):
 // the paper's Step 2 rule cannot express an overdriven shock or reverse yielding. With both, MHLLCEP's
 // (u*, sigma*) equal the exact ones to round-off whenever all nonlinear waves are shocks.
+#include "ep1d/riemann/exact_shock.hpp"
+
+#include <array>
 #include <cmath>
 
 #include "ep1d/exact/exact.hpp"
-#include "ep1d/riemann/hllce.hpp"
-#include "ep1d/riemann/mhllcep.hpp"
 
 namespace ep1d {
 namespace {
@@ -82,15 +83,6 @@ SideWaves right_of(const ExactSolution& x) {
   return s;
 }
 
-/// The exact-shock speed policy for mhllcep_solve.
-struct ExactShockPolicy {
-  SpeedPair pred, corr;
-  PlasticClassification cls;
-  [[nodiscard]] SpeedPair predictor(const State&, const State&) const noexcept { return pred; }
-  [[nodiscard]] SpeedPair corrector(const State&, const State&, bool, bool) const noexcept { return corr; }
-  [[nodiscard]] PlasticClassification classification() const noexcept { return cls; }
-};
-
 bool plastic_inner(const SideWaves& s) {
   if (s.n == 0) return false;
   const WaveKind k = s.w[s.n - 1].kind;
@@ -99,7 +91,7 @@ bool plastic_inner(const SideWaves& s) {
 
 }  // namespace
 
-RiemannResult mhllcep_exact_shock(const State& l, const State& r, const Material& ml, const Material& mr) {
+ExactShockPolicy exact_shock_policy(const State& l, const State& r, const Material& ml, const Material& mr) {
   const ExactSolution x = exact::solve_exact(l, r, ml, mr);
   const SideWaves lw = left_of(x), rw = right_of(x);
   return with_media(ml, mr, [&](const auto& a, const auto& b) {
@@ -119,19 +111,18 @@ RiemannResult mhllcep_exact_shock(const State& l, const State& r, const Material
     // Step 3: corrector speeds = the exact speeds of the waves adjacent to the star region.
     p.corr = {inner_speed(lw.w.data(), lw.n, with_energy(a, l), x.left_star, -1.0, cl, false),
               inner_speed(rw.w.data(), rw.n, with_energy(b, r), x.right_star, +1.0, cr, false)};
-    return mhllcep_solve(l, r, a, b, p);
+    return p;
   });
 }
 
-RiemannResult hllce_exact_shock(const State& l, const State& r, const Material& ml, const Material& mr) {
+SpeedPair exact_shock_speeds(const State& l, const State& r, const Material& ml, const Material& mr) {
   const ExactSolution x = exact::solve_exact(l, r, ml, mr);
   const SideWaves lw = left_of(x), rw = right_of(x);
   return with_media(ml, mr, [&](const auto& a, const auto& b) {
     const double cl = std::sqrt(elastic_sound_speed2(a, l));
     const double cr = std::sqrt(elastic_sound_speed2(b, r));
-    const SpeedPair sp{inner_speed(lw.w.data(), lw.n, with_energy(a, l), x.left_star, -1.0, cl, true),
-                       inner_speed(rw.w.data(), rw.n, with_energy(b, r), x.right_star, +1.0, cr, true)};
-    return hllce_solve(l, r, a, b, sp);
+    return SpeedPair{inner_speed(lw.w.data(), lw.n, with_energy(a, l), x.left_star, -1.0, cl, true),
+                     inner_speed(rw.w.data(), rw.n, with_energy(b, r), x.right_star, +1.0, cr, true)};
   });
 }
 
