@@ -235,14 +235,24 @@ OrderedJson run_to_json(const scheme::RunResult& r) {
   return o;
 }
 
-scheme::Scene load_scene(const std::string& file, std::span<const std::string> sets) {
-  Json doc = read_json_file(file);
+scheme::Scene load_scene(Json doc, std::span<const std::string> sets, std::size_t cells, const std::string& origin) {
   try {
     for (const auto& set : sets) apply_set(doc, set);
-    return parse_scene(doc);
+    scheme::Scene scene = parse_scene(doc);
+    if (cells) scheme::scale_cells(scene, cells);
+    return scene;
   } catch (const InputError& e) {
-    throw e.in_file(file);
+    if (origin.empty()) throw;
+    throw e.in_file(origin);
   }
+}
+
+scheme::Scene load_scene(const RunRequest& request) {
+  return load_scene(read_json_file(request.scene_file), request.sets, request.cells, request.scene_file);
+}
+
+scheme::Scene load_scene(const std::string& file, std::span<const std::string> sets) {
+  return load_scene(read_json_file(file), sets, 0, file);
 }
 
 }  // namespace ep1d::io

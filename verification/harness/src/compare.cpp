@@ -34,8 +34,7 @@ CompareResult compare(const CompareSpec& spec) {
   for (RiemannSolverKind solver : spec.solvers) {
     std::vector<std::string> sets = spec.sets;
     sets.push_back("scheme.riemann=" + std::string(name_of(solver)));
-    scheme::Scene scene = io::load_scene(spec.scene_file, sets);
-    if (spec.cells) scheme::scale_cells(scene, spec.cells);
+    const scheme::Scene scene = io::load_scene(io::RunRequest{spec.scene_file, sets, spec.cells});
     if (out.scene.empty()) {
       out.scene = scene.name;
       out.cells = scene.total_cells();

@@ -104,9 +104,8 @@ std::vector<GoldenEntry> golden_entries(const std::string& scenes_dir, std::span
 io::Json produce_golden(const GoldenEntry& entry, const std::string& reason) {
   io::Json doc = io::read_json_file(entry.scene_file);
   const std::string digest = json_digest(doc);
-  for (const auto& set : entry.variant->sets) io::apply_set(doc, set);
-  scheme::Scene scene = io::parse_scene(doc);
-  if (entry.variant->cells) scheme::scale_cells(scene, entry.variant->cells);
+  const std::vector<std::string> variant_sets(entry.variant->sets.begin(), entry.variant->sets.end());
+  const scheme::Scene scene = io::load_scene(doc, variant_sets, entry.variant->cells, entry.scene_file);
   const scheme::RunResult result = scheme::run(scene);
   io::Json out = io::Json::parse(io::run_to_json(result).dump());
   io::Json sets = io::Json::array();

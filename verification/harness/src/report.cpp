@@ -219,12 +219,6 @@ io::OrderedJson profile_json(const Profile& p, const std::string& label) {
   return j;
 }
 
-scheme::Scene load_scene(const std::string& file, const std::vector<std::string>& sets, std::size_t cells) {
-  scheme::Scene sc = io::load_scene(file, sets);
-  if (cells) scheme::scale_cells(sc, cells);
-  return sc;
-}
-
 /// families.md: every family of verification/families, checked with the default scheme (its full
 /// tier, to the finest N), the paper's configuration and HLLCE (on the full ladder less its finest
 /// level, to keep the campaign within minutes), as maps over material pair x impact speed and a table
@@ -434,8 +428,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   for (const auto& scene : profile_scenes)
     for (const char* solver : {"mhllcep", "hllce"})
       jobs.emplace_back([&, scene, solver] {
-        const auto sc = load_scene((fs::path(spec.scenes_dir) / (scene + ".json")).string(),
-                                   {std::string("scheme.riemann=") + solver}, 400);
+        const auto sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string(),
+                                                      {std::string("scheme.riemann=") + solver}, 400});
         scheme::RunResult r = scheme::run(sc);
         std::lock_guard<std::mutex> lock(profile_mutex);
         profile_runs.emplace(std::make_pair(scene, std::string(solver)), std::move(r));
@@ -569,13 +563,13 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
                            {"fields", {"rho", "u", "p", "s_xx", "sigma"}}, {"runs", io::OrderedJson::array()}};
       plot["runs"].push_back(profile_json(profile_of(rm), "MHLLCEP"));
       plot["runs"].push_back(profile_json(profile_of(rh), "HLLCE"));
-      const scheme::Scene sc = load_scene((fs::path(spec.scenes_dir) / (scene + ".json")).string(), {}, 0);
+      const scheme::Scene sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string()});
       const double length = sc.layers.back().x1 - sc.layers.front().x0;
       double zoom_center = 0.0;
       if (scene == "wilkins") {
         const Profile ref = profile_of(io::read_json_file(wilkins_ref), wilkins_ref);
         plot["reference"] = profile_json(ref, "reference N = 8000");
-        const scheme::Scene s400 = load_scene((fs::path(spec.scenes_dir) / "wilkins.json").string(), {}, 400);
+        const scheme::Scene s400 = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / "wilkins.json").string(), {}, 400});
         zoom_center = rm.node_x[s400.layers.front().cells];  // the flyer / target interface
       } else {
         const ExactReference ex = exact_reference(sc);

@@ -166,8 +166,9 @@ std::string stability_report(const std::string& scenes_dir, unsigned threads) {
   std::vector<std::function<void()>> jobs;
   for (std::size_t k = 0; k < cases.size(); ++k)
     jobs.emplace_back([&, k] {
-      scheme::Scene sc = io::load_scene((fs::path(scenes_dir) / "hard" / (cases[k].scene + ".json")).string());
-      if (cases[k].cells) scheme::scale_cells(sc, cases[k].cells);
+      const scheme::Scene sc =
+          io::load_scene(io::RunRequest{(fs::path(scenes_dir) / "hard" / (cases[k].scene + ".json")).string(), {},
+                                        cases[k].cells});
       outcomes[k] = assess_stability(sc);
     });
   // The longest first (the fine piston, then the long Wilkins run) so neither starts last.

@@ -60,11 +60,9 @@ StudyResult run_study(const StudySpec& spec) {
     throw InputError("--cells", "resolutions must increase strictly (coarse to fine)");
   scheme::Scene base;
   if (spec.scene_json) {
-    io::Json doc = *spec.scene_json;
-    for (const std::string& set : spec.sets) io::apply_set(doc, set);
-    base = io::parse_scene(doc);
+    base = io::load_scene(*spec.scene_json, spec.sets, 0, spec.scene_file);
   } else {
-    base = io::load_scene(spec.scene_file, spec.sets);
+    base = io::load_scene(io::RunRequest{spec.scene_file, spec.sets});
   }
   StudyResult out;
   out.scene = base.name;

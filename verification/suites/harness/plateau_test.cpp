@@ -22,8 +22,7 @@ struct Fixture {
 };
 
 Fixture impact(const char* file, std::size_t cells) {
-  scheme::Scene s = io::load_scene(std::string(EP1D_SCENES_DIR) + "/" + file);
-  scheme::scale_cells(s, cells);
+  scheme::Scene s = io::load_scene(io::RunRequest{std::string(EP1D_SCENES_DIR) + "/" + file, {}, cells});
   ExactReference ref = exact_reference(s);
   // Uniform cell centres over the deformed extent at t are enough for the metrics (they read x, dx).
   Profile p;

@@ -32,9 +32,7 @@ inline std::string hard_scene_path(const std::string& name) {
 inline scheme::Scene load_hard_scene(const std::string& name, std::initializer_list<std::string> sets = {},
                                      std::size_t cells = 0) {
   const std::vector<std::string> v(sets);
-  scheme::Scene sc = io::load_scene(hard_scene_path(name), v);
-  if (cells) scheme::scale_cells(sc, cells);
-  return sc;
+  return io::load_scene(io::RunRequest{hard_scene_path(name), v, cells});
 }
 
 /// A fresh empty folder under the system temp dir, removed with the object.

@@ -20,9 +20,7 @@ inline std::string scene_path(const std::string& name) { return std::string(EP1D
 
 /// A scene file with `--set` overrides and (cells > 0) `--cells`.
 inline scheme::Scene load_scene(const std::string& name, std::span<const std::string> sets, std::size_t cells = 0) {
-  scheme::Scene sc = io::load_scene(scene_path(name), sets);
-  if (cells) scheme::scale_cells(sc, cells);
-  return sc;
+  return io::load_scene(io::RunRequest{scene_path(name), {sets.begin(), sets.end()}, cells});
 }
 inline scheme::Scene load_scene(const std::string& name, std::initializer_list<std::string> sets = {},
                                 std::size_t cells = 0) {

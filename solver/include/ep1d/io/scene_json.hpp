@@ -27,9 +27,11 @@
 //    "timing": {"wall_s", "cell_steps", "ns_per_cell_step"}}
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ep1d/io/json_reader.hpp"
 #include "ep1d/scheme/run.hpp"
@@ -46,8 +48,24 @@ namespace ep1d::io {
 /// missing object keys on the way are created (the strict parse then rejects what is not schema).
 void apply_set(Json& doc, std::string_view assignment);
 
-/// Reads a scene file, applies the `--set` overrides in order and parses it strictly; every
-/// InputError is prefixed with the file name.
+/// What to run: a scene file, its `--set` overrides in order, and the total number of cells
+/// (0 keeps the file's own; otherwise scheme::scale_cells distributes them over the layers).
+struct RunRequest {
+  std::string scene_file;
+  std::vector<std::string> sets;
+  std::size_t cells = 0;
+};
+
+/// The one scene loader: reads the request's file, applies the overrides in order, parses it
+/// strictly and scales the cells. Every InputError is prefixed with the file name.
+[[nodiscard]] scheme::Scene load_scene(const RunRequest& request);
+
+/// The same for a scene document already in memory (a family member, a golden's scene read for its
+/// digest); `origin` names it in errors (empty: the errors name only the field).
+[[nodiscard]] scheme::Scene load_scene(Json doc, std::span<const std::string> sets, std::size_t cells,
+                                       const std::string& origin);
+
+/// load_scene(RunRequest{file, sets, 0}).
 [[nodiscard]] scheme::Scene load_scene(const std::string& file, std::span<const std::string> sets = {});
 
 [[nodiscard]] OrderedJson run_to_json(const scheme::RunResult& r);
