@@ -165,8 +165,7 @@ ExactSolution solve_pair(const State& l, const State& r, const Medium<EL>& ml, c
   // Step 3: the star states and the waves. A root that a curve cannot reach lies within the root's
   // tolerance of that curve's tension end (the last Newton step or the bracket's midpoint crossed
   // it): the same separation as above, reported the same way, so that a problem and its mirror
-  // image end alike (the fuzzer found one orientation reporting cavitation and the other "sigma*
-  // left the reachable range").
+  // image end alike (fuzz finding 5).
   const auto sl = fl(sigma);
   const auto sr = fr(sigma);
   if (!sl || !sr) throw PhysicsError(std::string(kCavitation) + " (sigma* at the tension end of the " +

@@ -135,7 +135,7 @@ template <LinearEos E>
 /// A jump weaker than Tolerances::weak_jump (|tau| rho_a) takes its mass flux from the acoustic
 /// limit m^2 = -d sigma / d tau = rho^2 (-d sigma / d rho) at b: the secant m^2 = (sigma_a - sigma_b) /
 /// tau is a quotient of round-off there (one ulp of rho gave m = 0 and a shock moving at the
-/// material speed; fuzzer finding 9). Both forms err by about 1e-8 relative at the switch.
+/// material speed; fuzz finding 9). Both forms err by about 1e-8 relative at the switch.
 template <LinearEos E>
 [[nodiscard]] inline Jump hugoniot(const Medium<E>& m, const ThermoState& a, double rho, double s_b, double ds_b,
                                    double sign) noexcept {
@@ -529,8 +529,8 @@ class SideCurve {
     rho_max_ = std::fmin(rho_max_, rho_h);
     // A compression yield density at or beyond the compression limit is never reached (e.g. Y0 -> inf);
     // nor is a tension yield density below the vacuum ratio at which the curve ends (Y0 = 3e12 in
-    // copper puts it at exp(-33) rho: the bracket in at_sigma was then empty and every tension
-    // problem reported cavitation; found by ExactConsistency.HypoElasticSolidsGiveTheElasticSolution).
+    // copper puts it at exp(-33) rho, where at_sigma's bracket would be empty and every tension
+    // problem would report cavitation; ExactConsistency.HypoElasticSolidsGiveTheElasticSolution).
     if (rho_c_ >= rho_max_) rho_c_ = std::numeric_limits<double>::infinity();
     if (rho_t_ < k_.rho && !(rho_t_ > Tolerances::min_density_ratio * k_.rho)) rho_t_ = 0.0;
     // The first fan piece from K: elastic down to the tension yield density (hydrodynamic: to vacuum),
@@ -713,9 +713,8 @@ class SideCurve {
         const Local lm = local(next);
         if (!std::isfinite(lm.sigma)) return std::nullopt;
         // Closed against the end of the curve with the target still beyond it (sigma < target at
-        // every finite point): the target is not on the curve. Returning the end point instead made
-        // u constant beyond the end, so G(sigma) had spurious roots there, found in one orientation
-        // and not the other (fuzzer finding 7: copper against strengthless copper deep in tension).
+        // every finite point): the target is not on the curve. Returning the end point would make u
+        // constant beyond the end and give G(sigma) spurious roots there (fuzz finding 7).
         if (lo_beyond_end && lm.sigma < target) return std::nullopt;
         return SigmaPoint{next, lm.u, lm.du / lm.dsigma, 1.0 / lm.dsigma};
       }

@@ -52,15 +52,13 @@ double inner_speed(const Wave* waves, std::size_t n, const ThermoState& initial,
   if (n == 0) return initial.u + sign * c_initial;
   const Wave& inner = waves[n - 1];
   // A shock: the exact solver's Rankine-Hugoniot speed, its acoustic limit included for a vanishing
-  // jump (wave_curve.hpp hugoniot; fuzzer finding 9). For HLLCE only a single shock is its one wave.
+  // jump (wave_curve.hpp hugoniot; fuzz finding 9). For HLLCE only a single shock is its one wave.
   if (is_shock(inner.kind) && (!single || n == 1)) return inner.head;
   // Otherwise the chord from the state ahead (HLLCE: the initial state) to the star state. For a
   // vanishing jump (|rho* - rho_a| < Tolerances::weak_jump rho_a, the exact solver's own threshold
   // for its shocks) the chord's m^2 = dsig / tau is a quotient of
   // round-off; its acoustic limit is the head of the wave(s): a fan's head, or for HLLCE's two-wave
-  // side the outer wave's. (Found by the fuzzer: two gas states 4e-14 apart gave lambda_left =
-  // lambda_right = u and a NaN contact speed; and a vanishing plastic shock took the elastic c,
-  // which moved exact-shock MHLLCEP's sigma* off the exact one by 9e-8: finding 11.)
+  // side the outer wave's (verification/fuzz/findings, findings 4 and 11).
   const ThermoState& from = single ? initial : inner.ahead;
   if (std::abs(star.rho - from.rho) < exact::Tolerances::weak_jump * from.rho) return single ? waves[0].head : inner.head;
   return rh_speed(from, star, sign, c_initial);

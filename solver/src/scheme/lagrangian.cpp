@@ -532,7 +532,7 @@ struct LagrangianScheme::Impl {
   /// The operator's sweeps. Each sweep is a template over only what it depends on (the primitives
   /// over the EOS; the reconstruction over EOS and reconstruction; the nodes over solver and wave
   /// speeds), so the solver x speeds x reconstruction product is instantiated only in this thin
-  /// driver, not in the kernels (it was ~117 copies of every node kernel: minutes of compile time).
+  /// driver, not in the kernels (each kernel is compiled once per type it actually depends on).
   template <class Solver, class Speeds, class Recon>
   static void evaluate(LagrangianScheme& S, const Solver& solver, Speeds ws, Recon recon) {
     const auto& segs = S.mesh_.segments;

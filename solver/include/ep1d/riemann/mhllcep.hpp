@@ -155,9 +155,8 @@ template <LinearEos EL, LinearEos ER, class SpeedPolicy>
   // Step 3d-3e (3.92)-(3.93), shared by both paths below: sigma* from the left momentum relation
   // (equal to the right one by (3.86)); p = s - sigma on each side; e from each side's EOS. The
   // energies are diagnostics: a caller that reads only u* and sigma* (the scheme) never computes them,
-  // provided this lambda is inlined too (EP1D_LAMBDA_INLINE: GCC had left it out of line in the
-  // scheme's face loop, computing both energies per face; with with_energy also forced inline the
-  // piston at N = 400 went from 3762 to 3110 instructions per cell-step).
+  // provided this lambda is inlined too (EP1D_LAMBDA_INLINE, and with_energy forced inline: out of
+  // line, GCC computes both energies at every face of the scheme's loop).
   const auto finish = [&](const State& lt, const State& rt, SpeedPair corr, double u_star, double rho_l,
                           double rho_r, double s_l, double s_r) EP1D_LAMBDA_INLINE {
     const double sigma_star = lt.sigma() - lt.rho * (corr.lambda_left - lt.u) * (u_star - lt.u);

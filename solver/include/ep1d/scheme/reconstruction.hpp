@@ -178,9 +178,9 @@ struct StencilWidths {
 /// smooth mesh has ratios 1 + O(h) (1.013 on the accuracy scene at N = 50); ratios beyond 1.2 are
 /// a discontinuity (a contact or a shock compresses the cells by its density ratio), where the
 /// widths say nothing about the profile's shape and the extreme coefficients (l, r -> 0 or 1) only
-/// extrapolate the one-sided candidate further. Measured at N = 400, density overshoot of toro-3 /
-/// toro-4 / toro-5: unclipped 3.8 % / 3.8 % / 19.8 %, clipped at 1.5: 1.7 / 1.7 / 15.2 %, at 1.2:
-/// 0.98 / 0.88 / 16.6 %, at 1.1: 1.1 / 0.80 / 17.4 %; the uniform mesh's: 1.2 / 0.87 / 17.2 %.
+/// extrapolate the one-sided candidate further. The value was chosen by the density overshoot of
+/// Toro's tests 3-5 at N = 400 (hard scenes; reports/stability.md): clipping at 1.2 roughly halves
+/// the unclipped overshoot on tests 3 and 4 and keeps test 5 at the uniform mesh's level.
 inline constexpr double kMaxWidthRatio = 1.2;
 
 [[nodiscard]] EP1D_INLINE StencilWidths stencil_widths(double hm, double h0, double hp) noexcept {
