@@ -11,6 +11,7 @@
 
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/provenance.hpp"
+#include "ep1d/harness/scene_card.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "ep1d/scheme/run.hpp"
 
@@ -24,21 +25,17 @@ constexpr std::array<std::string_view, 3> kMhllcepFirst{"scheme.riemann=mhllcep"
 constexpr std::array<std::string_view, 3> kHllceFirst{"scheme.riemann=hllce", "scheme.reconstruction=first-order",
                                                       "scheme.time=euler"};
 constexpr std::array<std::string_view, 0> kNone{};
-// Wilkins to 5 us needs a fine-mesh reference (MODEL.md section 5: exact only until ~0.8 us); the
-// paper used N = 4000, the harness uses 8000 or more.
-constexpr std::array<std::string_view, 1> kReferenceScenes{"wilkins"};
 
+// The named variants; which of them a scene is held to is its card's (scene_card.hpp). The
+// reference variant is for scenes that need a fine-mesh reference (Wilkins to 5 us: MODEL.md
+// section 5, exact only until ~0.8 us; the paper used N = 4000, the harness 8000).
 constexpr std::array<GoldenVariant, 5> kVariants{{
-    {"mhllcep", kMhllcep, false, 0, {}, "the scene's scheme with MHLLCEP"},
-    {"hllce", kHllce, false, 0, {}, "the scene's scheme with HLLCE"},
-    {"mhllcep-first-order", kMhllcepFirst, true, 0, {}, "first order (Godunov + forward Euler) with MHLLCEP"},
-    {"hllce-first-order", kHllceFirst, true, 0, {}, "first order (Godunov + forward Euler) with HLLCE"},
-    {"reference", kNone, false, 8000, kReferenceScenes, "fine-mesh reference (N = 8000), the scene's scheme"},
+    {"mhllcep", kMhllcep, 0, "the scene's scheme with MHLLCEP"},
+    {"hllce", kHllce, 0, "the scene's scheme with HLLCE"},
+    {"mhllcep-first-order", kMhllcepFirst, 0, "first order (Godunov + forward Euler) with MHLLCEP"},
+    {"hllce-first-order", kHllceFirst, 0, "first order (Godunov + forward Euler) with HLLCE"},
+    {"reference", kNone, 8000, "fine-mesh reference (N = 8000), the scene's scheme"},
 }};
-
-bool piecewise_constant(const scheme::Scene& s) {
-  return std::all_of(s.layers.begin(), s.layers.end(), [](const scheme::Layer& l) { return l.initial.is_constant(); });
-}
 
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -79,12 +76,13 @@ std::vector<GoldenEntry> golden_entries(const std::string& scenes_dir, std::span
   std::vector<GoldenEntry> all;
   for (const auto& f : files) {
     const std::string scene = f.stem().string();
-    const scheme::Scene parsed = io::parse_scene(io::read_json_file(f.string()));
-    for (const auto& v : kVariants) {
-      if (v.shock_scenes_only && !piecewise_constant(parsed)) continue;
-      if (!v.scenes.empty() && std::find(v.scenes.begin(), v.scenes.end(), scene) == v.scenes.end()) continue;
-      all.push_back({scene + "/" + std::string(v.name), scene, f.string(), &v});
-    }
+    const SceneCard card = load_scene_card(scenes_dir, scene);
+    const auto held = [&](std::string_view v) {
+      return std::find(card.golden_fast.begin(), card.golden_fast.end(), v) != card.golden_fast.end() ||
+             std::find(card.golden_slow.begin(), card.golden_slow.end(), v) != card.golden_slow.end();
+    };
+    for (const auto& v : kVariants)
+      if (held(v.name)) all.push_back({scene + "/" + std::string(v.name), scene, f.string(), &v});
   }
   if (selection.empty()) return all;
   std::vector<GoldenEntry> out;

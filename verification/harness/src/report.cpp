@@ -26,6 +26,7 @@
 #include "ep1d/harness/study.hpp"
 #include "ep1d/io/model_json.hpp"
 #include "ep1d/harness/provenance.hpp"
+#include "ep1d/harness/scene_card.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "ep1d/riemann/riemann.hpp"
 
@@ -363,6 +364,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
                             (prov.git_dirty ? " (with uncommitted changes)" : "") + ", " + prov.compiler + ", " +
                             prov.build_type + " build. Scenes: `" + spec.scenes_dir + "/*.json`.\n\n";
   std::vector<std::string> headline;
+  const SceneCard accuracy_card = load_scene_card(spec.scenes_dir, "accuracy");
+  if (!accuracy_card.published)
+    throw InputError(scene_card_path(spec.scenes_dir, "accuracy"), "the accuracy scene's card has no published table");
 
   // 1. Accuracy (Table 5.1).
   progress("accuracy ladders (Table 5.1)");
@@ -453,8 +457,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           " on this smooth problem, with errors 100-200 times z4's at N = 400-800 — the price of the families). All"
           " with the default cell-width coefficients and average-rate stress update (solver/CONVENTIONS.md); the"
           " paper's scheme as printed is in the section below.\n\n";
-    const double paper_l1[2][4] = {{7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7}, {8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6}};
-    const double paper_linf[2][4] = {{3.34e-4, 3.47e-5, 6.85e-6, 1.33e-6}, {3.55e-3, 3.68e-4, 7.27e-5, 1.42e-5}};
+    // The paper's figures: the accuracy scene's card (verification/scenes/cards/accuracy.json).
+    const PublishedTable& paper = *accuracy_card.published;
     const Field fields[2] = {Field::rho, Field::s_xx};
     for (const auto& a : acc) {
       md << "## " << a.label << "\n\n| field | N | paper L1 | ours L1 | paper order | ours order | paper L∞ | ours L∞ |"
@@ -467,15 +471,24 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           linf.push_back(n.Linf);
         }
         const auto o1 = pairwise_orders(l1, a.result.h), oi = pairwise_orders(linf, a.result.h);
+        const PublishedField& pf = paper.at(std::string(name_of(fields[f])));
+        const auto paper_level = [&](std::size_t n) -> std::optional<std::size_t> {
+          const auto it = std::find(paper.cells.begin(), paper.cells.end(), n);
+          if (it == paper.cells.end()) return std::nullopt;
+          return static_cast<std::size_t>(it - paper.cells.begin());
+        };
         for (std::size_t k = 0; k < l1.size(); ++k) {
-          const bool in_paper = k < 4;
-          const auto paper_order = [&](const double (&e)[2][4]) {
-            return (in_paper && k > 0) ? fix(std::log(e[f][k - 1] / e[f][k]) / std::log(2.0)) : std::string("—");
+          const auto lv = paper_level(a.result.cells[k]);
+          const auto paper_value = [&](const std::vector<double>& e) { return lv ? sci(e[*lv]) : std::string("—"); };
+          const auto paper_order = [&](const std::vector<double>& e) {
+            if (!lv || *lv == 0) return std::string("—");
+            return fix(std::log(e[*lv - 1] / e[*lv]) /
+                       std::log(double(paper.cells[*lv]) / double(paper.cells[*lv - 1])));
           };
           md << "| " << (k == 0 ? name_of(fields[f]) : "") << " | " << a.result.cells[k] << " | "
-             << (in_paper ? sci(paper_l1[f][k]) : "—") << " | " << sci(l1[k]) << " | " << paper_order(paper_l1) << " | "
-             << (k ? fix(o1[k - 1]) : "—") << " | " << (in_paper ? sci(paper_linf[f][k]) : "—") << " | " << sci(linf[k])
-             << " | " << paper_order(paper_linf) << " | " << (k ? fix(oi[k - 1]) : "—") << " |\n";
+             << paper_value(pf.L1) << " | " << sci(l1[k]) << " | " << paper_order(pf.L1) << " | "
+             << (k ? fix(o1[k - 1]) : "—") << " | " << paper_value(pf.Linf) << " | " << sci(linf[k])
+             << " | " << paper_order(pf.Linf) << " | " << (k ? fix(oi[k - 1]) : "—") << " |\n";
         }
       }
       md << "\n";
@@ -522,9 +535,19 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       for (double x : pairwise_orders(l1, std::vector<double>(p.h.begin(), p.h.begin() + 4))) o += (o.empty() ? "" : ", ") + fix(x);
       return o;
     };
+    const auto paper_orders = [&](const char* field) {
+      const auto& e = paper.at(field).L1;
+      std::vector<double> h;
+      for (std::size_t n : paper.cells) h.push_back(1.0 / double(n));
+      std::string o;
+      for (double x : pairwise_orders(e, h)) o += (o.empty() ? "" : ", ") + fix(x);
+      return o;
+    };
+    const std::size_t at400 = paper.level(400);
     headline.push_back("Table 5.1 (primitive WENO3, ref N = 2000): L1 at N = 400 ρ " + sci(field_l1(p, Field::rho, 3)) +
-                       " (paper 2.25e-07), s_xx " + sci(field_l1(p, Field::s_xx, 3)) + " (paper 2.39e-06); L1 orders ρ " +
-                       orders(Field::rho) + " (paper 2.97, 2.81, 2.63), s_xx " + orders(Field::s_xx) + " (paper 2.98, 2.81, 2.63).");
+                       " (paper " + sci(paper.at("rho").L1[at400]) + "), s_xx " + sci(field_l1(p, Field::s_xx, 3)) +
+                       " (paper " + sci(paper.at("s_xx").L1[at400]) + "); L1 orders ρ " + orders(Field::rho) + " (paper " +
+                       paper_orders("rho") + "), s_xx " + orders(Field::s_xx) + " (paper " + paper_orders("s_xx") + ").");
   }
 
   // ---- mhllcep-vs-hllce.md ----

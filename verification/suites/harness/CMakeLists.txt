@@ -2,6 +2,7 @@
 # campaign-level checks built on them — Table 5.1 and the goldens of every scene.
 ep1d_add_gtest(ep1d_harness_tests
   SOURCES convergence_test.cpp families_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
+          scene_card_test.cpp
   LABELS unit convergence)
 
 # ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------
@@ -95,16 +96,43 @@ foreach(family_file ${EP1D_FAMILY_FILES})
 endforeach()
 
 # ---- Goldens of every scene (golden/README.md) ----------------------------------------------------
+# Each scene's golden variants and their tier are its card's (verification/scenes/cards/SCENE.json,
+# harness/scene_card.hpp): one test per scene and tier. Every scene has a card and every card a scene.
 file(GLOB EP1D_SCENE_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/*.json)
+file(GLOB EP1D_CARD_FILES CONFIGURE_DEPENDS ${EP1D_SCENES_DIR}/cards/*.json)
+foreach(card_file ${EP1D_CARD_FILES})
+  get_filename_component(scene ${card_file} NAME_WE)
+  if(NOT EXISTS ${EP1D_SCENES_DIR}/${scene}.json)
+    message(FATAL_ERROR "${card_file}: a scene card without its scene ${EP1D_SCENES_DIR}/${scene}.json")
+  endif()
+endforeach()
 foreach(scene_file ${EP1D_SCENE_FILES})
   get_filename_component(scene ${scene_file} NAME_WE)
-  ep1d_add_cli_test(golden.${scene}
-    COMMAND golden check --variants mhllcep,hllce,mhllcep-first-order,hllce-first-order ${scene}
-    LABELS golden TIMEOUT 120)
+  set(card_file ${EP1D_SCENES_DIR}/cards/${scene}.json)
+  if(NOT EXISTS ${card_file})
+    message(FATAL_ERROR "${scene_file}: the scene has no card (${card_file}: its golden variants and promises)")
+  endif()
+  file(READ ${card_file} card_json)
+  foreach(tier fast slow)
+    string(JSON count ERROR_VARIABLE missing LENGTH "${card_json}" golden ${tier})
+    if(missing OR count EQUAL 0)
+      continue()
+    endif()
+    set(variants "")
+    math(EXPR last "${count} - 1")
+    foreach(i RANGE ${last})
+      string(JSON v GET "${card_json}" golden ${tier} ${i})
+      list(APPEND variants ${v})
+    endforeach()
+    list(JOIN variants "," variants)
+    if(tier STREQUAL "fast")
+      ep1d_add_cli_test(golden.${scene} COMMAND golden check --variants ${variants} ${scene} LABELS golden TIMEOUT 120)
+    else()
+      ep1d_add_cli_test(golden.${scene}.slow COMMAND golden check --variants ${variants} ${scene}
+        LABELS golden slow TIMEOUT 900)
+    endif()
+  endforeach()
 endforeach()
-ep1d_add_cli_test(golden.reference.wilkins
-  COMMAND golden check --variants reference wilkins
-  LABELS golden slow TIMEOUT 900)
 # The approve/check/list round trip and the differ's failure path, in a scratch golden folder.
 ep1d_add_cli_test(golden.cli.missing-golden-fails
   COMMAND golden check --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden-dir piston/mhllcep

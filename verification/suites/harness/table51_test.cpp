@@ -8,10 +8,8 @@
 // against its own measured orders (below). Errors are in the paper's normalisation (MODEL.md section 2
 // item 9: rho errors / rho0, s_xx errors / max |s_xx,ref|; L1 = mean over cells, Linf = max).
 //
-// Published values (Liu, Cheng & Li 2019, Table 5.1):
-//   rho  L1: 7.74e-5, 9.84e-6, 1.40e-6, 2.25e-7 (orders 2.97, 2.81, 2.63)
-//   s_xx L1: 8.21e-4, 1.04e-4, 1.48e-5, 2.39e-6 (orders 2.98, 2.81, 2.63)
-//   Linf orders 3.27, 2.34, 2.36 (rho), 3.27, 2.33, 2.36 (s_xx)
+// The published values (Liu, Cheng & Li 2019, Table 5.1: L1 orders 2.97, 2.81, 2.63 in rho and
+// s_xx alike) are the accuracy scene's card, verification/scenes/cards/accuracy.json.
 // The bounds held here: L1 orders of rho and s_xx >= 2.8 at every level, L1 at N = 400 no larger than the
 // paper's, Linf orders >= 2.0 at every level.
 #include <gtest/gtest.h>
@@ -20,6 +18,10 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ep1d/harness/scene_card.hpp"
 
 namespace {
 
@@ -33,10 +35,34 @@ json load(const char* name) {
 }
 
 struct Paper {
-  const char* field;
+  std::string field;
   double l1_400;
 };
-constexpr Paper kPaper[] = {{"rho", 2.25e-7}, {"s_xx", 2.39e-6}};
+
+/// The paper's fields and their L1 errors at N = 400, from the accuracy scene's card
+/// (verification/scenes/cards/accuracy.json: Table 5.1 is written there once).
+const std::vector<Paper>& paper_table() {
+  static const std::vector<Paper> table = [] {
+    const ep1d::harness::SceneCard card = ep1d::harness::load_scene_card(EP1D_SCENES_DIR, "accuracy");
+    std::vector<Paper> out;
+    if (!card.published) return out;
+    const std::size_t i = card.published->level(400);
+    for (const auto& f : card.published->fields) out.push_back({f.field, f.L1[i]});
+    return out;
+  }();
+  return table;
+}
+
+TEST(Table51Card, TheAccuracyCardCarriesThePapersTable) {
+  // Table 5.1 prints rho and s_xx at N = 50 ... 400; every check below reads them from the card.
+  const ep1d::harness::SceneCard card = ep1d::harness::load_scene_card(EP1D_SCENES_DIR, "accuracy");
+  ASSERT_TRUE(card.published.has_value());
+  EXPECT_EQ(card.published->cells, (std::vector<std::size_t>{50, 100, 200, 400}));
+  EXPECT_EQ(card.published->normalisation, "paper");
+  ASSERT_EQ(paper_table().size(), 2u);
+  EXPECT_EQ(paper_table()[0].field, "rho");
+  EXPECT_EQ(paper_table()[1].field, "s_xx");
+}
 
 // Index of N in the study's ladder.
 std::size_t level(const json& study, std::size_t n) {
@@ -50,7 +76,7 @@ std::size_t level(const json& study, std::size_t n) {
 void check_orders(const json& study, std::size_t up_to_n, double min_l1, double min_linf) {
   ASSERT_EQ(study.at("normalisation"), "paper");
   const std::size_t last = level(study, up_to_n);
-  for (const Paper& p : kPaper) {
+  for (const Paper& p : paper_table()) {
     const auto l1 = study["fields"][p.field]["L1_order"].get<std::vector<double>>();
     const auto linf = study["fields"][p.field]["Linf_order"].get<std::vector<double>>();
     for (std::size_t k = 0; k < last; ++k) {
@@ -76,7 +102,7 @@ TEST(Table51, ErrorsAtN400AreNoLargerThanThePapers) {
   const json study = load("accuracy-primitive-2000.json");
   ASSERT_FALSE(study.is_null());
   const std::size_t i = level(study, 400);
-  for (const Paper& p : kPaper) {
+  for (const Paper& p : paper_table()) {
     const double ours = study["fields"][p.field]["L1"][i].get<double>();
     EXPECT_LE(ours, p.l1_400) << p.field;
     RecordProperty(std::string("L1_400_") + p.field, std::to_string(ours));
@@ -100,7 +126,7 @@ TEST(Table51, CharacteristicVariablesHoldTheTable) {
   ASSERT_FALSE(study.is_null());
   check_orders(study, 400, 2.8, 2.5);
   const std::size_t i = level(study, 400);
-  for (const Paper& p : kPaper) EXPECT_LE(study["fields"][p.field]["L1"][i].get<double>(), p.l1_400) << p.field;
+  for (const Paper& p : paper_table()) EXPECT_LE(study["fields"][p.field]["L1"][i].get<double>(), p.l1_400) << p.field;
 }
 
 TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
@@ -113,7 +139,7 @@ TEST(Table51, CharacteristicZ4KeepsThirdOrderAndThePapersErrors) {
   ASSERT_FALSE(study.is_null()) << "the ladder fixture did not run";
   ASSERT_EQ(study.at("normalisation"), "paper");
   const std::size_t last = level(study, 400);
-  for (const Paper& p : kPaper) {
+  for (const Paper& p : paper_table()) {
     const auto l1 = study["fields"][p.field]["L1_order"].get<std::vector<double>>();
     const auto linf = study["fields"][p.field]["Linf_order"].get<std::vector<double>>();
     for (std::size_t k = 0; k < last; ++k) {

@@ -7,8 +7,8 @@
 // golden/tolerances.json (harness/golden_diff.hpp). `approve` is the only writer: it writes
 // atomically and appends one line per golden to golden/approvals.jsonl (what, when, why).
 //
-// Variants (every scene gets the first two; piecewise-constant "shock" scenes also the
-// first-order pair; fine-mesh references exist for the scenes that need one):
+// Variants (which of them a scene is held to, and in which test tier, is its scene card's:
+// verification/scenes/cards/SCENE.json, harness/scene_card.hpp):
 //   mhllcep, hllce                           the scene's own scheme with that Riemann solver
 //   mhllcep-first-order, hllce-first-order   reconstruction first-order + forward Euler
 //   reference                                the scene's scheme on a fine mesh (cells below)
@@ -28,9 +28,7 @@ namespace ep1d::harness {
 struct GoldenVariant {
   std::string_view name;
   std::span<const std::string_view> sets;  ///< --set overrides, PATH=VALUE
-  bool shock_scenes_only;                  ///< only scenes with piecewise-constant initial data
   std::size_t cells;                       ///< 0: the scene's own resolution
-  std::span<const std::string_view> scenes;  ///< non-empty: only these scenes (references)
   std::string_view summary;
 };
 
