@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 
 namespace ep1d {
 namespace {
@@ -126,7 +127,8 @@ const Material& builtin_material(std::string_view name, const std::string& path)
     known += '"';
   }
   throw InputError(path, "unknown material \"" + std::string(name) + "\"; built-in materials are " + known +
-                             ", or give an object {\"eos\": {...}, \"shear_modulus\", \"yield_strength\"}");
+                             ", or give an object {\"eos\": {...}, \"shear_modulus\", \"yield_strength\"}" +
+                             did_you_mean(name, kBuiltinNames));
 }
 
 }  // namespace ep1d

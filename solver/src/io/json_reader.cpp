@@ -8,6 +8,8 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "ep1d/core/suggest.hpp"
+
 namespace ep1d::io {
 namespace {
 
@@ -43,9 +45,13 @@ ObjectReader::ObjectReader(const Json& j, std::string path) : j_(j), path_(std::
     throw InputError(path_.empty() ? "(top level)" : path_, "expected an object, got " + type_of(j_));
 }
 
-bool ObjectReader::has(std::string_view key) const { return j_.contains(key); }
+bool ObjectReader::has(std::string_view key) const {
+  known_.emplace(key);
+  return j_.contains(key);
+}
 
 const Json& ObjectReader::at(std::string_view key) {
+  known_.emplace(key);
   const auto it = j_.find(key);
   if (it == j_.end()) throw InputError(path(key), "missing required field");
   used_.emplace(key);
@@ -53,6 +59,7 @@ const Json& ObjectReader::at(std::string_view key) {
 }
 
 const Json* ObjectReader::find(std::string_view key) {
+  known_.emplace(key);
   const auto it = j_.find(key);
   if (it == j_.end()) return nullptr;
   used_.emplace(key);
@@ -84,8 +91,9 @@ void ObjectReader::finish() const {
   for (const auto& [key, value] : j_.items()) {
     if (used_.contains(key)) continue;
     std::string allowed;
-    for (const auto& u : used_) allowed += (allowed.empty() ? "" : ", ") + u;
-    throw InputError(path(key), "unknown key" + (allowed.empty() ? std::string() : " (known here: " + allowed + ")"));
+    for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
+    throw InputError(path(key), "unknown key" + (allowed.empty() ? std::string() : " (known here: " + allowed + ")") +
+                                    did_you_mean(key, known_));
   }
 }
 

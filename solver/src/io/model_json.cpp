@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 
 namespace ep1d::io {
 namespace {
@@ -40,7 +41,8 @@ Eos parse_eos(const Json& j, const std::string& path) {
   }
   std::string known;
   for (const auto& p : kEosParsers) known += (known.empty() ? "\"" : ", \"") + std::string(p.type) + "\"";
-  throw InputError(r.path("type"), "unknown EOS type \"" + type + "\"; expected " + known);
+  throw InputError(r.path("type"), "unknown EOS type \"" + type + "\"; expected " + known +
+                                       did_you_mean(type, kEosParsers, &EosParser::type));
 }
 
 Material parse_material(const Json& j, const std::string& path, const std::string& name) {

@@ -7,6 +7,7 @@
 
 #include "ep1d/core/error.hpp"
 #include "ep1d/core/registry.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/io/model_json.hpp"
 
 namespace ep1d::io {
@@ -105,7 +106,11 @@ scheme::Scene parse_scene(const Json& j) {
     scheme::Layer layer;
     const std::string key = lr.string("material");
     const auto it = index_of.find(key);
-    if (it == index_of.end()) throw InputError(lr.path("material"), "unknown material \"" + key + "\" (not in \"materials\")");
+    if (it == index_of.end()) {
+      const auto table_key = [](const auto& entry) -> std::string_view { return entry.first; };
+      throw InputError(lr.path("material"), "unknown material \"" + key + "\" (not in \"materials\")" +
+                                                did_you_mean(key, index_of, table_key));
+    }
     layer.material = it->second;
     const Json& x = lr.at("x");
     if (!x.is_array() || x.size() != 2) throw InputError(lr.path("x"), "expected [x0, x1]");

@@ -1,4 +1,6 @@
-// The nearest-name helper (core/suggest.hpp): the distance, what is close enough, ties.
+// The nearest-name helper (core/suggest.hpp) and its use by every lookup of a name in a fixed set
+// of the library: a registry choice, a built-in material, an EOS type, a JSON key, a layer's
+// material.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -6,11 +8,18 @@
 #include <string_view>
 #include <vector>
 
+#include "ep1d/core/material.hpp"
 #include "ep1d/core/options.hpp"
 #include "ep1d/core/suggest.hpp"
+#include "ep1d/io/json_reader.hpp"
+#include "ep1d/io/model_json.hpp"
+#include "ep1d/io/scene_json.hpp"
+#include "ep1d_test.hpp"
 
 namespace ep1d {
 namespace {
+
+bool ends_with(const std::string& s, std::string_view tail) { return s.size() >= tail.size() && s.ends_with(tail); }
 
 TEST(EditDistance, CountsInsertionsDeletionsSubstitutionsAndTranspositions) {
   EXPECT_EQ(edit_distance("", ""), 0u);
@@ -74,6 +83,69 @@ TEST(DidYouMean, SaysItTheSameWayEverywhere) {
   EXPECT_EQ(did_you_mean("sovler", names), "; did you mean \"solver\"?");
   EXPECT_EQ(did_you_mean("sovler", names, std::identity{}, "--"), "; did you mean \"--solver\"?");
   EXPECT_EQ(did_you_mean("frobnicate", names), "");
+}
+
+// ---- End to end: each lookup of the library appends the suggestion after its list ----------------
+
+TEST(Suggestions, RegistryChoice) {
+  const std::string m = test::input_error_message([] { (void)parse_choice<RiemannSolverKind>("hllc", "scheme.riemann"); });
+  EXPECT_EQ(m, "scheme.riemann: unknown riemann solver \"hllc\"; expected \"mhllcep\", \"hllce\" or \"exact\"; "
+               "did you mean \"hllce\"?");
+  EXPECT_TRUE(ends_with(test::input_error_message([] { (void)parse_choice<WaveSpeeds>("plastic_aware", "--wave-speeds"); }),
+                        "; did you mean \"plastic-aware\"?"));
+  // Far from every choice: the list alone.
+  EXPECT_EQ(test::input_error_message([] { (void)parse_choice<RiemannSolverKind>("roe", "--solver"); }),
+            "--solver: unknown riemann solver \"roe\"; expected \"mhllcep\", \"hllce\" or \"exact\"");
+}
+
+TEST(Suggestions, BuiltInMaterial) {
+  const std::string m = test::input_error_message([] { (void)builtin_material("aluminum", "left.material"); });
+  EXPECT_EQ(m.rfind("left.material: unknown material \"aluminum\"; built-in materials are \"copper\"", 0), 0u) << m;
+  EXPECT_TRUE(ends_with(m, "or give an object {\"eos\": {...}, \"shear_modulus\", \"yield_strength\"}; "
+                           "did you mean \"aluminium\"?")) << m;
+  EXPECT_TRUE(ends_with(test::input_error_message([] { (void)builtin_material("Tungsten", "m"); }),
+                        "; did you mean \"tungsten\"?"));
+  EXPECT_EQ(test::input_error_message([] { (void)builtin_material("gold", "m"); }).find("did you mean"), std::string::npos);
+}
+
+TEST(Suggestions, EosType) {
+  const std::string m = test::input_error_message(
+      [] { (void)io::parse_eos(io::Json::parse(R"({"type": "ideal_gas", "gamma": 1.4})"), "materials.air.eos"); });
+  EXPECT_EQ(m, "materials.air.eos.type: unknown EOS type \"ideal_gas\"; expected \"mie-gruneisen\", \"ideal-gas\", "
+               "\"stiffened-gas\"; did you mean \"ideal-gas\"?");
+}
+
+TEST(Suggestions, JsonKeyIncludingAbsentOptionalOnes) {
+  // "yield_strength" is optional and absent: it is still a key known here, and the nearest.
+  const std::string m = test::input_error_message([] {
+    (void)io::parse_material(io::Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4}, "yeild_strength": 1})"), "m");
+  });
+  EXPECT_EQ(m, "m.yeild_strength: unknown key (known here: eos, shear_modulus, yield_strength); "
+               "did you mean \"yield_strength\"?");
+  // A scene's scheme block, through --set (the path names the key as written).
+  const io::Json piston = io::read_json_file(std::string(EP1D_SCENES_DIR) + "/piston.json");
+  io::Json doc = piston;
+  io::apply_set(doc, "scheme.wieghts=liu");
+  const std::string s = test::input_error_message([&] { (void)io::parse_scene(doc); });
+  EXPECT_EQ(s.rfind("scheme.wieghts: unknown key (known here: ", 0), 0u) << s;
+  EXPECT_TRUE(ends_with(s, "; did you mean \"weights\"?")) << s;
+  // A one-letter stray key gets the list alone.
+  const io::Json state = io::Json::parse(R"({"u": 1, "T": 300})");
+  EXPECT_EQ(test::input_error_message([&] {
+              io::ObjectReader r(state, "left");
+              (void)r.number("u");
+              (void)r.find("p");
+              r.finish();
+            }),
+            "left.T: unknown key (known here: p, u)");
+}
+
+TEST(Suggestions, LayerMaterialFromTheScenesTable) {
+  io::Json doc = io::read_json_file(std::string(EP1D_SCENES_DIR) + "/piston.json");
+  const std::string known = doc["materials"].begin().key();
+  io::apply_set(doc, "layers[0].material=" + known + "x");
+  const std::string m = test::input_error_message([&] { (void)io::parse_scene(doc); });
+  EXPECT_EQ(m, "layers[0].material: unknown material \"" + known + "x\" (not in \"materials\"); did you mean \"" + known + "\"?");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 
 namespace ep1d {
 
@@ -49,13 +50,14 @@ template <NamedChoice E>
   return out;
 }
 
-/// Looks a name up in E's table; an unknown name is an InputError at `path` listing the choices.
+/// Looks a name up in E's table; an unknown name is an InputError at `path` listing the choices
+/// and offering the nearest one (core/suggest.hpp).
 template <NamedChoice E>
 [[nodiscard]] E parse_choice(std::string_view name, const std::string& path) {
   for (const auto& c : choices(E{}))
     if (c.name == name) return c.value;
   throw InputError(path, "unknown " + std::string(choice_kind(E{})) + " \"" + std::string(name) +
-                             "\"; expected " + choice_list<E>());
+                             "\"; expected " + choice_list<E>() + did_you_mean(name, choices(E{}), &Choice<E>::name));
 }
 
 }  // namespace ep1d

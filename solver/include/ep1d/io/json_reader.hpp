@@ -2,7 +2,8 @@
 //
 // Every accessor knows the JSON path of what it reads, so every error names the field
 // ("layers[1].initial.rho: expected a number > 0, got -3"). `finish()` rejects keys that were not
-// read (unknown keys are errors, listing the allowed ones). The CLI prefixes the file name.
+// read (unknown keys are errors, listing the keys asked for here, present or not, and offering the
+// nearest of them). The CLI prefixes the file name.
 #pragma once
 
 #include <optional>
@@ -48,7 +49,8 @@ class ObjectReader {
  private:
   const Json& j_;
   std::string path_;
-  std::set<std::string, std::less<>> used_;
+  std::set<std::string, std::less<>> used_;           ///< present and read
+  mutable std::set<std::string, std::less<>> known_;  ///< asked for (has, at, find, ...), present or not
 };
 
 // ---- Value checks: each throws InputError(path, "expected ..., got ...") -----------------------
