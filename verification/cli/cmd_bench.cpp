@@ -1,6 +1,5 @@
 // ep1d bench — the headline performance figures (harness/bench.hpp): Markdown tables on stdout,
 // JSON (with provenance) to FILE, written atomically.
-//   ep1d bench [--quick] [--out FILE] [--report FILE [--callgrind FILE]] [--scenes-dir DIR]
 // --report writes the performance page (what `ep1d report` writes to reports/performance.md).
 // One thread. Default ~40 s, --quick ~15 s on the shared 2-core machine.
 #include <array>
@@ -13,18 +12,19 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 5> kSpecs{{
-    {"quick", false, false, "fewer repetitions, fewer configurations (the report's mode)"},
-    {"out", true, false, "JSON output file (written atomically)"},
-    {"report", true, false, "also write the performance page (Markdown) to FILE"},
-    {"callgrind", true, false, "callgrind JSON for --report (default: reports/data/callgrind.json)"},
-    {"scenes-dir", true, false, "scene files (default: verification/scenes)"},
+constexpr std::array<OptionSpec, 5> kOptions{{
+    {.name = "quick", .help = "fewer repetitions, fewer configurations (the report's mode)"},
+    {.name = "out", .value = "FILE", .help = "JSON output file (written atomically)"},
+    {.name = "report", .value = "FILE", .help = "also write the performance page (Markdown) to FILE"},
+    {.name = "callgrind", .value = "FILE", .help = "callgrind JSON for --report (default: reports/data/callgrind.json)",
+     .inside = "report"},
+    {.name = "scenes-dir", .value = "DIR", .help = "scene files (default: verification/scenes)"},
 }};
 
-}  // namespace
+constexpr std::array<UsageForm, 1> kForms{{{.name = "bench"}}};
 
-int cmd_bench(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 0);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kBenchCommand);
   harness::BenchSpec spec;
   spec.quick = args.flag("quick");
   spec.scenes_dir = args.value("scenes-dir").value_or(spec.scenes_dir);
@@ -36,5 +36,11 @@ int cmd_bench(std::span<const std::string> argv) {
   std::cout << harness::to_markdown(result);
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kBenchCommand{
+    "bench", "performance figures: ns per Riemann call, per cell-step (Markdown; JSON with --out)", kForms, kOptions,
+    {}, run};
 
 }  // namespace ep1d::cli

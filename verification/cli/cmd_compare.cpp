@@ -1,5 +1,4 @@
 // ep1d compare — one scene, several Riemann solvers side by side (harness/compare.hpp).
-//   ep1d compare SCENE.json [--solvers mhllcep,hllce] [--cells N] [--set PATH=VALUE]... [--reference-file F]
 #include <array>
 #include <filesystem>
 #include <iostream>
@@ -12,17 +11,18 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 4> kSpecs{{
-    {"solvers", true, false, "comma-separated Riemann solvers (default mhllcep,hllce)"},
-    {"cells", true, false, "total cell count N"},
-    {"set", true, true, "PATH=VALUE scene override"},
-    {"reference-file", true, false, "reference for a non-Riemann scene (default golden/SCENE/reference.json)"},
+constexpr std::array<OptionSpec, 4> kOptions{{
+    {.name = "solvers", .value = "NAME,...", .help = "comma-separated Riemann solvers (default mhllcep,hllce)"},
+    {.name = "cells", .value = "N", .help = "total cell count N"},
+    {.name = "set", .value = "PATH=VALUE", .help = "scene override", .repeatable = true},
+    {.name = "reference-file", .value = "FILE",
+     .help = "reference for a non-Riemann scene (default golden/SCENE/reference.json)"},
 }};
 
-}  // namespace
+constexpr std::array<UsageForm, 1> kForms{{{.name = "compare", .operands = "SCENE.json", .max_operands = 1}}};
 
-int cmd_compare(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 1);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kCompareCommand);
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d compare SCENE.json)");
   harness::CompareSpec spec;
   spec.scene_file = args.positional()[0];
@@ -38,5 +38,11 @@ int cmd_compare(std::span<const std::string> argv) {
   std::cout << harness::to_markdown(harness::compare(spec));
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kCompareCommand{
+    "compare", "one scene, several Riemann solvers side by side: errors, interface sigma jump, cost", kForms, kOptions,
+    {}, run};
 
 }  // namespace ep1d::cli

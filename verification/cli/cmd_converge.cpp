@@ -1,7 +1,4 @@
 // ep1d converge — order of accuracy of one scene over a ladder of resolutions.
-//   ep1d converge SCENE.json --cells 50,100,200,400 [--reference exact | --reference-cells N |
-//                 --reference-file F] [--normalisation absolute|paper] [--set PATH=VALUE]...
-//                 [--threads N] [--out FILE]
 // Prints a Markdown table; --out writes the JSON (harness/study.hpp) atomically.
 #include <array>
 #include <iostream>
@@ -14,30 +11,29 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 8> kSpecs{{
-    {"cells", true, false, "comma-separated resolutions, coarse to fine"},
-    {"reference", true, false, "exact (the default for a Riemann-type scene)"},
-    {"reference-cells", true, false, "reference: the same scheme at N cells"},
-    {"reference-file", true, false, "reference: a stored ep1d run output"},
-    {"normalisation", true, false, "absolute or paper (default: paper for smooth scenes)"},
-    {"set", true, true, "PATH=VALUE scene override"},
-    {"threads", true, false, "parallel runs (default 2)"},
-    {"out", true, false, "JSON output file"},
+constexpr std::array<OptionSpec, 8> kOptions{{
+    {.name = "cells", .value = "N,...", .help = "comma-separated resolutions, coarse to fine", .required = true},
+    {.name = "reference", .value = "exact",
+     .help = "reference: the exact solution (the default for a Riemann-type scene)", .group = "reference"},
+    {.name = "reference-cells", .value = "N", .help = "reference: the same scheme at N cells", .group = "reference"},
+    {.name = "reference-file", .value = "FILE", .help = "reference: a stored ep1d run output", .group = "reference"},
+    {.name = "normalisation", .value = "absolute|paper",
+     .help = "absolute or paper (default: paper for smooth scenes)"},
+    {.name = "set", .value = "PATH=VALUE", .help = "scene override", .repeatable = true},
+    {.name = "threads", .value = "N", .help = "parallel runs (default 2)"},
+    {.name = "out", .value = "FILE", .help = "JSON output file"},
 }};
 
-}  // namespace
+constexpr std::array<UsageForm, 1> kForms{{{.name = "converge", .operands = "SCENE.json", .max_operands = 1}}};
 
-int cmd_converge(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 1);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kConvergeCommand);
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d converge SCENE.json --cells ...)");
   harness::StudySpec spec;
   spec.scene_file = args.positional()[0];
   spec.sets = args.values("set");
   std::stringstream list(args.required("cells"));
   for (std::string item; std::getline(list, item, ',');) spec.cells.push_back(parse_count(item, "--cells"));
-  const int given = args.value("reference").has_value() + args.value("reference-cells").has_value() +
-                    args.value("reference-file").has_value();
-  if (given > 1) throw InputError("--reference", "give one of --reference exact, --reference-cells, --reference-file");
   if (const auto r = args.value("reference")) {
     if (parse_choice<harness::ReferenceKind>(*r, "--reference") != harness::ReferenceKind::exact)
       throw InputError("--reference", "only \"exact\" here; use --reference-cells N or --reference-file F");
@@ -59,5 +55,11 @@ int cmd_converge(std::span<const std::string> argv) {
   std::cout << harness::to_markdown(result);
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kConvergeCommand{
+    "converge", "order of accuracy of a scene over a ladder of resolutions (Markdown table; JSON with --out)", kForms,
+    kOptions, {}, run};
 
 }  // namespace ep1d::cli

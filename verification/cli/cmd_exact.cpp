@@ -1,6 +1,5 @@
 // ep1d exact — the exact solution of a Riemann-type scene on the scene's own Lagrangian mesh at
 // t_end, in the format of `ep1d run` (harness/reference.hpp: exact_on_mesh).
-//   ep1d exact SCENE.json [--cells N] [--set PATH=VALUE]... [--out FILE]
 #include <array>
 #include <iostream>
 
@@ -14,16 +13,16 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 3> kSpecs{{
-    {"cells", true, false, "total cell count N (every layer scaled in proportion to its length)"},
-    {"set", true, true, "PATH=VALUE override by JSON path"},
-    {"out", true, false, "output file (written atomically); default stdout"},
+constexpr std::array<OptionSpec, 3> kOptions{{
+    {.name = "cells", .value = "N", .help = "total cell count N (every layer scaled in proportion to its length)"},
+    {.name = "set", .value = "PATH=VALUE", .help = "override by JSON path", .repeatable = true},
+    {.name = "out", .value = "FILE", .help = "output file (written atomically); default stdout"},
 }};
 
-}  // namespace
+constexpr std::array<UsageForm, 1> kForms{{{.name = "exact", .operands = "SCENE.json", .max_operands = 1}}};
 
-int cmd_exact(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 1);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kExactCommand);
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d exact SCENE.json)");
   const std::string file = args.positional()[0];
   const std::vector<std::string> sets = args.values("set");
@@ -58,5 +57,11 @@ int cmd_exact(std::span<const std::string> argv) {
     std::cout << text;
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kExactCommand{
+    "exact", "the exact solution of a Riemann-type scene on its Lagrangian mesh at t_end (ep1d run's format)", kForms,
+    kOptions, {}, run};
 
 }  // namespace ep1d::cli

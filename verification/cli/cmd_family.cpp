@@ -1,11 +1,8 @@
 // ep1d family — scene families (harness/families.hpp): list the members, write them as scene files,
 // check that a scheme converges on every member.
-//   ep1d family list  FAMILY.json [--json]
-//   ep1d family write FAMILY.json --out-dir DIR
-//   ep1d family check FAMILY.json [--tier full|fast] [--member PREFIX]... [--sample K] [--cells 400,800,...]
-//                     [--set PATH=VALUE]... [--threads N] [--out FILE] [--markdown FILE]
 // check exits 1 when a member misses a criterion that is not a recorded shortfall (with --set, every
 // miss counts: the shortfalls are the default scheme's). Progress goes to stderr on a terminal.
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -15,24 +12,34 @@
 
 #include "cli.hpp"
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/harness/families.hpp"
 #include "ep1d/harness/parallel.hpp"
 
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 11> kSpecs{{
-    {"tier", true, false, "check: the family's tier, full (default: every member, to the finest N) or fast (a sample)"},
-    {"json", false, false, "list: JSON instead of a table"},
-    {"out-dir", true, false, "write: folder for the scene files"},
-    {"member", true, true, "check: only members whose name starts with PREFIX"},
-    {"sample", true, false, "check: K members spread evenly over the (selected) family"},
-    {"cells", true, false, "check: the ladder instead of the family's"},
-    {"set", true, true, "check: PATH=VALUE override of every member (e.g. scheme.weights=liu)"},
-    {"threads", true, false, "check: members in parallel (default 2)"},
-    {"out", true, false, "check: JSON results"},
-    {"markdown", true, false, "check: the Markdown table to a file too"},
-    {"verbose", false, false, "check: every member's plateau table"},
+constexpr std::array<OptionSpec, 11> kOptions{{
+    {.name = "json", .help = "JSON instead of a table", .forms = "list"},
+    {.name = "out-dir", .value = "DIR", .help = "folder for the scene files", .required = true, .forms = "write"},
+    {.name = "tier", .value = "full|fast",
+     .help = "the family's tier, full (default: every member, to the finest N) or fast (a sample)", .forms = "check"},
+    {.name = "member", .value = "PREFIX", .help = "only members whose name starts with PREFIX", .repeatable = true,
+     .forms = "check"},
+    {.name = "sample", .value = "K", .help = "K members spread evenly over the (selected) family", .forms = "check"},
+    {.name = "cells", .value = "N,...", .help = "the ladder instead of the family's", .forms = "check"},
+    {.name = "set", .value = "PATH=VALUE", .help = "override of every member (e.g. scheme.weights=liu)",
+     .repeatable = true, .forms = "check"},
+    {.name = "threads", .value = "N", .help = "members in parallel (default 2)", .forms = "check"},
+    {.name = "out", .value = "FILE", .help = "JSON results", .forms = "check"},
+    {.name = "markdown", .value = "FILE", .help = "the Markdown table to a file too", .forms = "check"},
+    {.name = "verbose", .help = "every member's plateau table", .forms = "check"},
+}};
+
+constexpr std::array<UsageForm, 3> kForms{{
+    {.name = "list", .subcommand = true, .operands = "FAMILY.json", .max_operands = 1},
+    {.name = "write", .subcommand = true, .operands = "FAMILY.json", .max_operands = 1},
+    {.name = "check", .subcommand = true, .operands = "FAMILY.json", .max_operands = 1},
 }};
 
 std::vector<std::size_t> parse_cells(const std::string& text) {
@@ -79,7 +86,15 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
     });
     if (members.empty()) throw InputError("--member", "no member of family \"" + spec.name + "\" starts with the given prefixes");
   }
-  const harness::FamilyTier& tier = spec.tier(args.value("tier").value_or("full"));
+  const std::string tier_name = args.value("tier").value_or("full");
+  const auto is_named = [&](const harness::FamilyTier& t) { return t.name == tier_name; };
+  if (std::none_of(spec.tiers.begin(), spec.tiers.end(), is_named)) {
+    std::string known;
+    for (const auto& t : spec.tiers) known += (known.empty() ? "\"" : ", \"") + t.name + "\"";
+    throw InputError("--tier", "family \"" + spec.name + "\" has no tier \"" + tier_name + "\"; expected " + known +
+                                   did_you_mean(tier_name, spec.tiers, &harness::FamilyTier::name));
+  }
+  const harness::FamilyTier& tier = spec.tier(tier_name);
   if (tier.sample > 0) members = harness::sample_members(members, tier.sample);
   if (const auto k = args.value("sample")) members = harness::sample_members(members, parse_count(*k, "--sample"));
   const std::vector<std::size_t> cells = args.value("cells") ? parse_cells(*args.value("cells")) : tier.cells;
@@ -123,18 +138,22 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
   return failed == 0 ? kExitOk : kExitCheckFailed;
 }
 
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kFamilyCommand);
+  const std::string sub(args.subcommand());
+  if (args.positional().empty())
+    throw InputError("FAMILY", "missing the family file (ep1d family " + sub + " FAMILY.json)");
+  const harness::FamilySpec spec = harness::load_family(args.positional()[0]);
+  std::vector<harness::FamilyMember> members = harness::generate_family(spec);
+  if (sub == "list") return list(args, spec, members);
+  if (sub == "write") return write(args, members);
+  return check(args, spec, std::move(members));
+}
+
 }  // namespace
 
-int cmd_family(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 2);
-  const auto& pos = args.positional();
-  if (pos.size() != 2) throw InputError("family", "usage: ep1d family list|write|check FAMILY.json [options]");
-  const harness::FamilySpec spec = harness::load_family(pos[1]);
-  std::vector<harness::FamilyMember> members = harness::generate_family(spec);
-  if (pos[0] == "list") return list(args, spec, members);
-  if (pos[0] == "write") return write(args, members);
-  if (pos[0] == "check") return check(args, spec, std::move(members));
-  throw InputError("family", "unknown subcommand \"" + pos[0] + "\"; expected list, write or check");
-}
+const Command kFamilyCommand{
+    "family", "scene families: list the generated members, write them as scenes, check convergence on every member",
+    kForms, kOptions, {}, run};
 
 }  // namespace ep1d::cli

@@ -1,8 +1,6 @@
-// ep1d golden — check outputs against the approved goldens, approve new ones, list their state.
-//   ep1d golden check   [--golden-dir DIR] [--scenes-dir DIR] [ID|SCENE...]   exit 0 only if all match
-//   ep1d golden approve ID|SCENE... --reason "..." [--golden-dir DIR] [--scenes-dir DIR]
-//   ep1d golden list    [--golden-dir DIR] [--scenes-dir DIR]
-// `approve` is the only writer of golden/ (harness/golden.hpp); it logs every golden it writes.
+// ep1d golden — check outputs against the approved goldens (exit 0 only if all match), approve new
+// ones, list their state. `approve` is the only writer of golden/ (harness/golden.hpp); it logs
+// every golden it writes.
 #include <algorithm>
 #include <array>
 #include <sstream>
@@ -12,6 +10,7 @@
 
 #include "cli.hpp"
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/harness/golden.hpp"
 #include "ep1d/harness/golden_diff.hpp"
 #include "ep1d/harness/provenance.hpp"
@@ -19,12 +18,19 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 5> kSpecs{{
-    {"variants", true, false, "check/approve: only these variants (comma-separated names)"},
-    {"golden-dir", true, false, "folder of the goldens (default: golden)"},
-    {"scenes-dir", true, false, "folder of the scene files (default: verification/scenes)"},
-    {"reason", true, false, "approve: why these goldens change (required)"},
-    {"max-violations", true, false, "check: violations printed per golden (default 10)"},
+constexpr std::array<OptionSpec, 5> kOptions{{
+    {.name = "reason", .value = "\"...\"", .help = "why these goldens change", .required = true, .forms = "approve"},
+    {.name = "golden-dir", .value = "DIR", .help = "folder of the goldens (default: golden)"},
+    {.name = "scenes-dir", .value = "DIR", .help = "folder of the scene files (default: verification/scenes)"},
+    {.name = "variants", .value = "V,...", .help = "only these variants (comma-separated names)",
+     .forms = "check approve"},
+    {.name = "max-violations", .value = "N", .help = "violations printed per golden (default 10)", .forms = "check"},
+}};
+
+constexpr std::array<UsageForm, 3> kForms{{
+    {.name = "check", .subcommand = true, .operands = "[ID|SCENE...]", .max_operands = kManyOperands},
+    {.name = "approve", .subcommand = true, .operands = "ID|SCENE...", .max_operands = kManyOperands},
+    {.name = "list", .subcommand = true},
 }};
 
 constexpr std::size_t kMaxPrinted = 10;
@@ -40,7 +46,13 @@ std::vector<harness::GoldenEntry> select(const Dirs& d, std::span<const std::str
   for (const auto& v : d.variants) {
     bool known = false;
     for (const auto& gv : harness::golden_variants()) known = known || gv.name == v;
-    if (!known) throw InputError("--variants", "unknown golden variant \"" + v + "\"");
+    if (!known) {
+      std::string list;
+      for (const auto& gv : harness::golden_variants())
+        list.append(list.empty() ? "\"" : ", \"").append(gv.name).append("\"");
+      throw InputError("--variants", "unknown golden variant \"" + v + "\"; expected " + list +
+                                         did_you_mean(v, harness::golden_variants(), &harness::GoldenVariant::name));
+    }
   }
   std::erase_if(entries, [&](const harness::GoldenEntry& e) {
     return std::find(d.variants.begin(), d.variants.end(), e.variant->name) == d.variants.end();
@@ -136,12 +148,8 @@ int list(const Dirs& d) {
   return kExitOk;
 }
 
-}  // namespace
-
-int cmd_golden(std::span<const std::string> argv) {
-  if (argv.empty()) throw InputError("", "expected a subcommand: check, approve or list");
-  const std::string sub = argv[0];
-  const Args args(argv.subspan(1), kSpecs, 1000);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kGoldenCommand);
   Dirs d{args.value("golden-dir").value_or("golden"), args.value("scenes-dir").value_or("verification/scenes"), {}};
   if (const auto v = args.value("variants")) {
     std::stringstream ss(*v);
@@ -149,18 +157,15 @@ int cmd_golden(std::span<const std::string> argv) {
   }
   std::size_t max_printed = kMaxPrinted;
   if (const auto m = args.value("max-violations")) max_printed = static_cast<std::size_t>(std::stoul(*m));
-  struct Sub {
-    std::string_view name;
-    int (*run)(const Dirs&, const Args&, std::size_t);
-  };
-  static constexpr std::array<Sub, 3> kSubs{{
-      {"check", [](const Dirs& dd, const Args& a, std::size_t m) { return check(dd, a.positional(), m); }},
-      {"approve", [](const Dirs& dd, const Args& a, std::size_t) { return approve(dd, a.positional(), a.required("reason")); }},
-      {"list", [](const Dirs& dd, const Args&, std::size_t) { return list(dd); }},
-  }};
-  for (const auto& s : kSubs)
-    if (s.name == sub) return s.run(d, args, max_printed);
-  throw InputError(sub, "unknown golden subcommand; expected check, approve or list");
+  if (args.subcommand() == "check") return check(d, args.positional(), max_printed);
+  if (args.subcommand() == "approve") return approve(d, args.positional(), args.required("reason"));
+  return list(d);
 }
+
+}  // namespace
+
+const Command kGoldenCommand{
+    "golden", "check outputs against the approved goldens; approve (the only writer); list stale ones", kForms,
+    kOptions, {}, run};
 
 }  // namespace ep1d::cli

@@ -11,7 +11,9 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 1> kSpecs{{{"json", false, false, "print JSON instead of text"}}};
+constexpr std::array<OptionSpec, 1> kOptions{{{.name = "json", .help = "print JSON instead of text"}}};
+
+constexpr std::array<UsageForm, 1> kForms{{{.name = "list"}}};
 
 template <NamedChoice E>
 io::OrderedJson table_json() {
@@ -26,10 +28,8 @@ void print_table(std::ostream& os, std::string_view title) {
   for (const auto& c : choices(E{})) os << "  " << c.name << std::string(16 - std::min<std::size_t>(15, c.name.size()), ' ') << c.summary << "\n";
 }
 
-}  // namespace
-
-int cmd_list(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 0);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kListCommand);
   const std::array<std::string_view, 3> eos_types{MieGruneisen::type_name, IdealGas::type_name,
                                                   StiffenedGas::type_name};
   if (args.flag("json")) {
@@ -62,5 +62,10 @@ int cmd_list(std::span<const std::string> argv) {
   for (const auto t : eos_types) std::cout << "  " << t << "\n";
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kListCommand{
+    "list", "list the named choices: solvers, wave speeds, schemes, materials, EOS types", kForms, kOptions, {}, run};
 
 }  // namespace ep1d::cli

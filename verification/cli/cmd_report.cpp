@@ -9,18 +9,19 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 5> kSpecs{{
-    {"out-dir", true, false, "where to write the reports (default: reports)"},
-    {"scenes-dir", true, false, "scene files (default: verification/scenes)"},
-    {"golden-dir", true, false, "goldens, for the fine-mesh references (default: golden)"},
-    {"cases", true, false, "Riemann cases file (default: verification/scenes/riemann/paper-cases.jsonl)"},
-    {"threads", true, false, "parallel runs (default 2)"},
+constexpr std::array<OptionSpec, 5> kOptions{{
+    {.name = "out-dir", .value = "DIR", .help = "where to write the reports (default: reports)"},
+    {.name = "scenes-dir", .value = "DIR", .help = "scene files (default: verification/scenes)"},
+    {.name = "golden-dir", .value = "DIR", .help = "goldens, for the fine-mesh references (default: golden)"},
+    {.name = "cases", .value = "FILE",
+     .help = "Riemann cases file (default: verification/scenes/riemann/paper-cases.jsonl)"},
+    {.name = "threads", .value = "N", .help = "parallel runs (default 2)"},
 }};
 
-}  // namespace
+constexpr std::array<UsageForm, 1> kForms{{{.name = "report"}}};
 
-int cmd_report(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 0);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kReportCommand);
   harness::ReportSpec spec;
   spec.out_dir = args.value("out-dir").value_or(spec.out_dir);
   spec.scenes_dir = args.value("scenes-dir").value_or(spec.scenes_dir);
@@ -32,5 +33,10 @@ int cmd_report(std::span<const std::string> argv) {
   for (const auto& h : headline) std::cout << "  " << h << "\n";
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kReportCommand{
+    "report", "the main job: run the verification campaign and write reports/ (Markdown)", kForms, kOptions, {}, run};
 
 }  // namespace ep1d::cli

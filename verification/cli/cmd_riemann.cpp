@@ -15,13 +15,18 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 5> kSpecs{{
-    {"solver", true, false, "Riemann solver name (ep1d list)"},
-    {"wave-speeds", true, false, "wave-speed strategy (default: paper)"},
-    {"left", true, false, "left state as JSON"},
-    {"right", true, false, "right state as JSON"},
-    {"batch", true, false, "file with one {[\"name\": LABEL,] \"left\": STATE, \"right\": STATE} per line"},
+constexpr std::array<OptionSpec, 5> kOptions{{
+    {.name = "solver", .value = "NAME", .help = "Riemann solver name (ep1d list)", .required = true},
+    {.name = "wave-speeds", .value = "NAME", .help = "wave-speed strategy (default: paper)"},
+    {.name = "left", .value = "STATE", .help = "left state as JSON", .required = true, .forms = "single"},
+    {.name = "right", .value = "STATE", .help = "right state as JSON", .required = true, .forms = "single"},
+    {.name = "batch", .value = "FILE",
+     .help = "file with one {[\"name\": LABEL,] \"left\": STATE, \"right\": STATE} per line", .required = true,
+     .forms = "batch"},
 }};
+
+// One problem from the command line, or a batch file of them.
+constexpr std::array<UsageForm, 2> kForms{{{.name = "single"}, {.name = "batch"}}};
 
 bool all_finite(const RiemannResult& r) {
   const double v[] = {r.u_star, r.sigma_star, r.sigma_star_right, r.left_star.rho, r.left_star.p,
@@ -67,10 +72,8 @@ io::OrderedJson solve_one(const io::Json& left, const io::Json& right, RiemannSo
   return out;
 }
 
-}  // namespace
-
-int cmd_riemann(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 0);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kRiemannCommand);
   const RiemannSolverKind solver = parse_choice<RiemannSolverKind>(args.required("solver"), "--solver");
   const WaveSpeeds ws = parse_choice<WaveSpeeds>(args.value("wave-speeds").value_or("paper"), "--wave-speeds");
 
@@ -117,5 +120,13 @@ int cmd_riemann(std::span<const std::string> argv) {
   std::cout << solve_one(left, right, solver, ws).dump(2) << "\n";
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kRiemannCommand{
+    "riemann", "solve Riemann problems (one, or a batch file of JSON lines)", kForms, kOptions,
+    "STATE: {\"rho\": ..., \"u\": ..., \"p\": ..., \"s_xx\": ..., \"material\": NAME or {...}} (SI units); ep1d list\n"
+    "names the solvers, the wave-speed strategies and the built-in materials",
+    run};
 
 }  // namespace ep1d::cli

@@ -1,5 +1,4 @@
 // ep1d run — run a scene with the Lagrangian scheme (a contract: README, io/scene_json.hpp).
-//   ep1d run SCENE.json [--cells N] [--set PATH=VALUE]... [--out FILE]
 // Output JSON to FILE (atomically) or to stdout. A progress bar goes to stderr when stderr is a
 // terminal. A blow-up throws PhysicsError (exit 3) and writes no output.
 #include <array>
@@ -18,11 +17,14 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 3> kSpecs{{
-    {"cells", true, false, "total cell count N (every layer scaled in proportion to its length)"},
-    {"set", true, true, "PATH=VALUE override by JSON path, e.g. scheme.riemann=hllce, t_end=1e-6"},
-    {"out", true, false, "output file (written atomically); default stdout"},
+constexpr std::array<OptionSpec, 3> kOptions{{
+    {.name = "cells", .value = "N", .help = "total cell count N (every layer scaled in proportion to its length)"},
+    {.name = "set", .value = "PATH=VALUE", .help = "override by JSON path, e.g. scheme.riemann=hllce, t_end=1e-6",
+     .repeatable = true},
+    {.name = "out", .value = "FILE", .help = "output file (written atomically); default stdout"},
 }};
+
+constexpr std::array<UsageForm, 1> kForms{{{.name = "run", .operands = "SCENE.json", .max_operands = 1}}};
 
 class Progress {
  public:
@@ -47,10 +49,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-}  // namespace
-
-int cmd_run(std::span<const std::string> argv) {
-  const Args args(argv, kSpecs, 1);
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kRunCommand);
   if (args.positional().empty()) throw InputError("SCENE", "missing the scene file (ep1d run SCENE.json)");
   const std::string file = args.positional()[0];
 
@@ -79,5 +79,9 @@ int cmd_run(std::span<const std::string> argv) {
     std::cout << text;
   return kExitOk;
 }
+
+}  // namespace
+
+const Command kRunCommand{"run", "run a scene with the Lagrangian scheme", kForms, kOptions, {}, run};
 
 }  // namespace ep1d::cli

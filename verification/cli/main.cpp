@@ -1,5 +1,4 @@
 // ep1d — the thin command-line front end of the ep1d library.
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -10,11 +9,16 @@
 
 namespace {
 
-void usage(std::ostream& os) {
-  os << "ep1d — verification harness for 1D elastic-plastic Riemann solvers\n\nusage: ep1d COMMAND [OPTIONS]\n\n";
-  for (const auto& c : ep1d::cli::commands()) os << "  " << c.name << "\t" << c.summary << "\n";
-  os << "\nep1d COMMAND --help shows a command's usage.\n"
-        "exit codes: 0 ok, 1 a check failed, 2 bad input, 3 the run blew up\n";
+bool is_help(const std::string& a) { return a == "--help" || a == "-h"; }
+
+/// `ep1d CMD --help`, and `ep1d CMD SUB --help` for a command with sub-commands.
+bool asks_for_help(const ep1d::cli::Command& c, const std::vector<std::string>& args) {
+  if (args.empty()) return false;
+  if (is_help(args[0])) return true;
+  if (args.size() < 2 || !is_help(args[1]) || !c.has_subcommands()) return false;
+  for (const auto& f : c.forms)
+    if (f.name == args[0]) return true;
+  return false;
 }
 
 }  // namespace
@@ -22,35 +26,34 @@ void usage(std::ostream& os) {
 int main(int argc, char** argv) {
   using namespace ep1d::cli;
   if (argc < 2) {
-    usage(std::cerr);
+    std::cerr << overview();
     return kExitBadInput;
   }
   const std::string name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") {
-    usage(std::cout);
+  if (is_help(name)) {
+    std::cout << overview();
     return kExitOk;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);
-  for (const auto& c : commands()) {
-    if (c.name != name) continue;
-    if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-      std::cout << c.usage << "\n";
-      return kExitOk;
-    }
-    try {
-      return c.run(args);
-    } catch (const ep1d::InputError& e) {
-      std::cerr << "ep1d " << name << ": error: " << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const ep1d::PhysicsError& e) {
-      std::cerr << "ep1d " << name << ": blow-up: " << e.what() << "\n";
-      return kExitBlowUp;
-    } catch (const std::exception& e) {
-      std::cerr << "ep1d " << name << ": internal error: " << e.what() << "\n";
-      return kExitCheckFailed;
-    }
+  const Command* c = find_command(name);
+  if (!c) {
+    std::cerr << "ep1d: " << unknown_command(name) << "\n\n" << overview();
+    return kExitBadInput;
   }
-  std::cerr << "ep1d: unknown command \"" << name << "\"\n\n";
-  usage(std::cerr);
-  return kExitBadInput;
+  if (asks_for_help(*c, args)) {
+    std::cout << command_help(*c);
+    return kExitOk;
+  }
+  try {
+    return c->run(args);
+  } catch (const ep1d::InputError& e) {
+    std::cerr << "ep1d " << name << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ep1d::PhysicsError& e) {
+    std::cerr << "ep1d " << name << ": blow-up: " << e.what() << "\n";
+    return kExitBlowUp;
+  } catch (const std::exception& e) {
+    std::cerr << "ep1d " << name << ": internal error: " << e.what() << "\n";
+    return kExitCheckFailed;
+  }
 }
