@@ -6,3 +6,8 @@ ep1d_add_gtest(ep1d_cli_tests
 ep1d_add_gtest(ep1d_cli_usage_tests
   SOURCES cli_usage_test.cpp
   LABELS unit cli)
+# README.md's usage block is `ep1d help --markdown`, verbatim; on a difference the test prints the
+# diff and the command that rewrites the block.
+add_test(NAME cli.readme_usage
+  COMMAND ${PROJECT_SOURCE_DIR}/ctest/check-readme-usage.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ep1d>)
+set_tests_properties(cli.readme_usage PROPERTIES LABELS "cli" TIMEOUT 30)
