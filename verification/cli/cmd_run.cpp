@@ -55,8 +55,9 @@ int run(std::span<const std::string> argv) {
   const std::string file = args.positional()[0];
 
   const std::vector<std::string> sets = args.values("set");
-  scheme::Scene scene = io::load_scene(file, sets);
-  if (const auto cells = args.value("cells")) scheme::scale_cells(scene, parse_count(*cells, "--cells"));
+  const auto cells_option = args.value("cells");
+  scheme::Scene scene =
+      io::load_scene(io::RunRequest{file, sets, cells_option ? parse_count(*cells_option, "--cells") : 0});
 
   scheme::RunControl control;
   std::optional<Progress> progress;
