@@ -1,4 +1,4 @@
-// ep1d — the thin command-line front end of the ep1d library.
+// ep1d — the command line: the verification harness's front door (commands in cmd_*.cpp).
 #include <exception>
 #include <iostream>
 #include <string>

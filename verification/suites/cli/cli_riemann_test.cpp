@@ -16,37 +16,14 @@
 #include "ep1d/exact/exact.hpp"
 #include "ep1d/riemann/solvers.hpp"
 
+#include "cli_runner.hpp"
+
 namespace ep1d {
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string out, err;
-};
+using test::CliResult;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliResult run(const std::vector<std::string>& args) {
-  namespace fs = std::filesystem;
-  const fs::path err_file = fs::temp_directory_path() / ("ep1d_cli_err_" + std::to_string(::getpid()));
-  std::string cmd = quote(EP1D_CLI);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " 2>" + quote(err_file.string());
-  CliResult r{};
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
+CliResult run(const std::vector<std::string>& args) { return test::run_cli(args); }
 
 const std::string kCuLeft = R"({"rho": 8930, "u": 20, "p": 1e5, "s_xx": 0, "material": "copper"})";
 const std::string kCuRight = R"({"rho": 8930, "u": -20, "p": 1e5, "s_xx": 0, "material": "copper"})";

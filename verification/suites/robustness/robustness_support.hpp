@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
+
 #include <gtest/gtest.h>
 
 #include "ep1d/harness/stability.hpp"
@@ -67,39 +69,9 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-/// Single-quotes a word for /bin/sh.
-inline std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 /// Runs `ep1d ARGS...` with stdout and stderr captured (through files in `scratch`).
 inline CliResult run_cli(const std::vector<std::string>& args, const ScratchDir& scratch) {
-  std::string cmd = shell_quote(EP1D_CLI);
-  for (const auto& a : args) cmd += " " + shell_quote(a);
-  const std::string out = scratch.file(".stdout"), err = scratch.file(".stderr");
-  cmd += " >" + shell_quote(out) + " 2>" + shell_quote(err);
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  const auto slurp = [](const std::string& f) {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::error_code ec;
-  std::filesystem::remove(out, ec);
-  std::filesystem::remove(err, ec);
-  return r;
+  return run_cli(args, scratch.path());
 }
 
 }  // namespace ep1d::test
