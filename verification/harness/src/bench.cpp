@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/exact/exact.hpp"
 #include "ep1d/harness/provenance.hpp"
 #include "ep1d/io/scene_json.hpp"
@@ -519,7 +520,7 @@ scheme::Scene bench_scene(std::string_view name, const std::string& scenes_dir, 
     }
     scene.name = std::string(name);
   } else {
-    throw InputError("scene", "unknown bench scene \"" + std::string(name) + "\"");
+    throw InputError("scene", "unknown bench scene \"" + std::string(name) + "\"" + did_you_mean(name, kSceneNames));
   }
   scheme::scale_cells(scene, cells);
   return scene;
@@ -542,7 +543,8 @@ Options bench_variant(std::string_view name) {
   } else if (name == "first-order-rk3") {
     o.reconstruction = Reconstruction::first_order;
   } else {
-    throw InputError("variant", "unknown bench variant \"" + std::string(name) + "\"");
+    throw InputError("variant",
+                     "unknown bench variant \"" + std::string(name) + "\"" + did_you_mean(name, kVariantNames));
   }
   return o;
 }

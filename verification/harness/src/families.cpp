@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include "ep1d/core/error.hpp"
 #include "ep1d/core/material.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/exact/exact.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "ep1d/scheme/scene.hpp"
@@ -224,7 +226,8 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
     const std::string& v = s.impact_speeds[i];
     if (v != "elastic" && v != "above-hel" && v != "overdriven" && v.find_first_not_of("0123456789") != std::string::npos)
       throw InputError(io::index_path(r.path("impact_speeds"), i),
-                       "expected \"elastic\", \"above-hel\", \"overdriven\" or a speed in m/s (digits), got \"" + v + "\"");
+                       "expected \"elastic\", \"above-hel\", \"overdriven\" or a speed in m/s (digits), got \"" + v + "\"" +
+                           did_you_mean(v, std::array<std::string_view, 3>{"elastic", "above-hel", "overdriven"}));
   }
   s.per_class = count(r.at("per_class"), r.path("per_class"));
   const auto classes = strings(r.at("classes"), r.path("classes"));

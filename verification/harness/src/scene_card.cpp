@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ep1d/core/error.hpp"
+#include "ep1d/core/suggest.hpp"
 #include "ep1d/harness/golden.hpp"
 #include "ep1d/io/json_reader.hpp"
 
@@ -33,7 +34,7 @@ std::vector<std::string> variant_list(const io::Json& j, const std::string& path
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "\"" : ", \"") + k + "\"";
-      throw InputError(p, "unknown golden variant \"" + name + "\"; expected one of " + list);
+      throw InputError(p, "unknown golden variant \"" + name + "\"; expected one of " + list + did_you_mean(name, known));
     }
     if (std::find(out.begin(), out.end(), name) != out.end()) throw InputError(p, "variant \"" + name + "\" listed twice");
     out.push_back(name);

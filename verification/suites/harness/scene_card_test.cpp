@@ -78,6 +78,7 @@ TEST_F(BadCard, EveryDefectNamesTheFileAndTheField) {
   };
   expect(R"({"scene": "other", "golden": {"fast": ["mhllcep"]}})", "scene");
   expect(R"({"scene": "demo", "golden": {"fast": ["mhlcep"]}})", "golden.fast[0]");
+  expect(R"({"scene": "demo", "golden": {"fast": ["mhlcep"]}})", "did you mean \"mhllcep\"");
   expect(R"({"scene": "demo", "golden": {"fast": ["mhllcep"]}, "gold": 1})", "gold");
   expect(R"({"scene": "demo", "golden": {"fast": ["mhllcep", "mhllcep"]}})", "listed twice");
   expect(R"({"scene": "demo", "golden": {"fast": ["mhllcep"], "slow": ["mhllcep"]}})", "both tiers");

@@ -11,6 +11,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/bench.hpp"
 #include "ep1d/scheme/lagrangian.hpp"
+#include "ep1d_test.hpp"
 
 namespace {
 using namespace ep1d;
@@ -65,6 +66,11 @@ TEST(BenchScenes, ImpactsAreTwoMaterials) {
 TEST(BenchScenes, UnknownNamesAreInputErrors) {
   EXPECT_THROW((void)harness::bench_scene("piston-foam", EP1D_SCENES_DIR, 400), InputError);
   EXPECT_THROW((void)harness::bench_variant("weno5"), InputError);
+  // A near miss is offered the known name (core/suggest.hpp).
+  using test::input_error_message;
+  EXPECT_NE(input_error_message([] { (void)harness::bench_scene("pistn", EP1D_SCENES_DIR, 400); }).find("did you mean \"piston\""),
+            std::string::npos);
+  EXPECT_NE(input_error_message([] { (void)harness::bench_variant("weno-jz"); }).find("did you mean \"weno-js\""), std::string::npos);
 }
 
 TEST(BenchVariants, OneChangeAtATime) {
