@@ -363,7 +363,7 @@ std::vector<FamilyMember> generate_family(const FamilySpec& spec) {
     const std::size_t before = out.size();
     for (int attempt = 0; out.size() - before < spec.per_class && attempt < kAttempts; ++attempt) {
       const std::size_t ia = rng.index(spec.materials.size());
-      std::size_t ib = rng.index(spec.materials.size());
+      const std::size_t ib = rng.index(spec.materials.size());
       const std::string& na = spec.materials[ia];
       const std::string& nb = spec.materials[ib];
       const Material& ma = builtin_material(na);
@@ -386,7 +386,7 @@ std::vector<FamilyMember> generate_family(const FamilySpec& spec) {
           const double sa = (rng.coin() ? -1.0 : 1.0) * f * fa.s_yield, sb = (rng.coin() ? -1.0 : 1.0) * f * fb.s_yield;
           const double v = 2.0 * v_hel(fa, fb);
           m.velocity = v;
-          m.speed = "p0 " + speed_label(p0).substr(0, 0) + std::to_string(std::lround(p0 / 1e6)) + " MPa, s " +
+          m.speed = "p0 " + std::to_string(std::lround(p0 / 1e6)) + " MPa, s " +
                     (sa < 0 ? "-" : "+") + (sb < 0 ? "/-" : "/+");
           m.name = std::string(name_of(c)) + "/" + na + "-" + nb + "/" + index;
           desc << na << " at " << speed_label(v) << " onto " << nb << " at rest, both at p = " << p0 << " Pa, s_xx = " << sa
@@ -447,7 +447,6 @@ std::vector<FamilyMember> generate_family(const FamilySpec& spec) {
         }
         case FamilyClass::impact: break;
       }
-      (void)ib;
       (void)accept(m, doc);
     }
     if (out.size() - before < spec.per_class)
