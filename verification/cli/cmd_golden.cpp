@@ -62,8 +62,9 @@ std::vector<harness::GoldenEntry> select(const Dirs& d, std::span<const std::str
 
 harness::Tolerances read_tolerances(const std::string& golden_dir) {
   const std::string file = (std::filesystem::path(golden_dir) / "tolerances.json").string();
+  const io::Json doc = io::read_json_file(file);  // its own errors name the file
   try {
-    return harness::parse_tolerances(io::read_json_file(file), "");
+    return harness::parse_tolerances(doc, "");
   } catch (const InputError& e) {
     throw e.in_file(file);
   }
@@ -156,7 +157,7 @@ int run(std::span<const std::string> argv) {
     for (std::string item; std::getline(ss, item, ',');) d.variants.push_back(item);
   }
   std::size_t max_printed = kMaxPrinted;
-  if (const auto m = args.value("max-violations")) max_printed = static_cast<std::size_t>(std::stoul(*m));
+  if (const auto m = args.value("max-violations")) max_printed = parse_count(*m, "--max-violations");
   if (args.subcommand() == "check") return check(d, args.positional(), max_printed);
   if (args.subcommand() == "approve") return approve(d, args.positional(), args.required("reason"));
   return list(d);

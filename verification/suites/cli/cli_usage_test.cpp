@@ -187,5 +187,22 @@ TEST(CliArgs, TheTableDecidesWhatAFormTakes) {
   });
 }
 
+TEST(CliArgs, GoldenValuesAndFilesAreBadInputNamedOnce) {
+  // A non-number for a count is bad input naming the option (exit 2), not an internal error.
+  const CliResult bad = run({"golden", "check", "piston/mhllcep", "--max-violations", "abc"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--max-violations"), std::string::npos) << bad.err;
+  // A golden folder without tolerances.json: the message names the file once.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ep1d-no-tolerances-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const CliResult missing = run({"golden", "check", "piston/mhllcep", "--golden-dir", dir.string()});
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  const std::string file = (dir / "tolerances.json").string();
+  const auto first = missing.err.find(file);
+  ASSERT_NE(first, std::string::npos) << missing.err;
+  EXPECT_EQ(missing.err.find(file, first + file.size()), std::string::npos) << missing.err;
+}
+
 }  // namespace
 }  // namespace ep1d
