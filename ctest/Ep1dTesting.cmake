@@ -71,21 +71,25 @@ function(ep1d_add_gtest target)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
-# ep1d_add_cli_test(<name> COMMAND <args...> LABELS <labels...> [WILL_FAIL] [PASS_REGEX r] [TIMEOUT s])
-# Runs the ep1d executable itself; for end-to-end checks of a command's contract.
+# ep1d_add_cli_test(<name> COMMAND <args...> LABELS <labels...> [EXIT_CODE n] [PASS_REGEX r] [TIMEOUT s])
+# Runs the ep1d executable itself; for end-to-end checks of a command's contract. EXIT_CODE pins the
+# exit code (README: 1 a check failed, 2 bad input, 3 a blow-up) through ctest/expect-exit.sh, so a
+# test of bad input cannot pass on some other failure.
 function(ep1d_add_cli_test name)
-  cmake_parse_arguments(ARG "WILL_FAIL" "TIMEOUT;PASS_REGEX" "COMMAND;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;PASS_REGEX;EXIT_CODE" "COMMAND;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 60)
   endif()
-  add_test(NAME ${name} COMMAND $<TARGET_FILE:ep1d> ${ARG_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(DEFINED ARG_EXIT_CODE)
+    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/ctest/expect-exit.sh ${ARG_EXIT_CODE} $<TARGET_FILE:ep1d>
+             ${ARG_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME ${name} COMMAND $<TARGET_FILE:ep1d> ${ARG_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
   if(DEFINED "EP1D_COST_${name}")
     ep1d_timeout_from_cost(${EP1D_COST_${name}} ${EP1D_TIMEOUT_SCALE} ARG_TIMEOUT)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
-  if(ARG_WILL_FAIL)
-    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
-  endif()
   if(ARG_PASS_REGEX)
     set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_PASS_REGEX}")
   endif()

@@ -134,20 +134,22 @@ foreach(scene_file ${EP1D_SCENE_FILES})
   endforeach()
 endforeach()
 # The approve/check/list round trip and the differ's failure path, in a scratch golden folder.
+# A golden folder with its tolerances but without the golden: a failed check (1), not bad input.
+file(COPY ${EP1D_GOLDEN_DIR}/tolerances.json DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/golden-without-goldens)
 ep1d_add_cli_test(golden.cli.missing-golden-fails
-  COMMAND golden check --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/no-such-golden-dir piston/mhllcep
-  LABELS golden cli WILL_FAIL)
+  COMMAND golden check --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/golden-without-goldens piston/mhllcep
+  LABELS golden cli EXIT_CODE 1)
 ep1d_add_cli_test(golden.cli.approve-needs-reason
   COMMAND golden approve piston/mhllcep --golden-dir ${CMAKE_CURRENT_BINARY_DIR}/scratch-golden --reason " "
-  LABELS golden cli WILL_FAIL)
+  LABELS golden cli EXIT_CODE 2)
 
 # ---- The harness commands' contracts -------------------------------------------------------------
 ep1d_add_cli_test(cli.converge.cells-must-increase
-  COMMAND converge verification/scenes/piston.json --cells 200,100 LABELS cli WILL_FAIL)
+  COMMAND converge verification/scenes/piston.json --cells 200,100 LABELS cli EXIT_CODE 2)
 ep1d_add_cli_test(cli.converge.one-reference-only
-  COMMAND converge verification/scenes/piston.json --cells 50,100 --reference exact --reference-cells 400 LABELS cli WILL_FAIL)
+  COMMAND converge verification/scenes/piston.json --cells 50,100 --reference exact --reference-cells 400 LABELS cli EXIT_CODE 2)
 ep1d_add_cli_test(cli.exact.refuses-a-non-riemann-scene
-  COMMAND exact verification/scenes/wilkins.json LABELS cli WILL_FAIL)
+  COMMAND exact verification/scenes/wilkins.json LABELS cli EXIT_CODE 2)
 ep1d_add_cli_test(cli.exact.piston
   COMMAND exact verification/scenes/piston.json --cells 50 LABELS cli PASS_REGEX "\"solver\":\"exact\"")
 ep1d_add_cli_test(cli.compare.impact-plastic

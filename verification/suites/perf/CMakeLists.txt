@@ -8,7 +8,7 @@ ep1d_add_gtest(ep1d_perf_bench_config_tests
   SOURCES bench_config_test.cpp
   LABELS unit harness perf)
 # ep1d bench: a bad option is an input error (fast); the quick run end to end (~15 s: slow).
-ep1d_add_cli_test(cli_bench_bad_option COMMAND bench --cells 400 LABELS cli perf WILL_FAIL)
+ep1d_add_cli_test(cli_bench_bad_option COMMAND bench --cells 400 LABELS cli perf EXIT_CODE 2)
 ep1d_add_cli_test(cli_bench_quick COMMAND bench --quick --out ${CMAKE_CURRENT_BINARY_DIR}/bench.json
   LABELS cli perf slow TIMEOUT 300 PASS_REGEX "Scheme: flatness in N")
 # Instructions per cell-step of `ep1d run piston.json --cells 400` under callgrind, bounded by the

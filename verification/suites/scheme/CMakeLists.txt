@@ -16,7 +16,7 @@ ep1d_add_gtest(ep1d_scenes_convergence_tests
 ep1d_add_cli_test(cli_run_piston COMMAND run verification/scenes/piston.json --cells 40 --set t_end=1e-5
   LABELS scheme cli PASS_REGEX "\"ns_per_cell_step\"")
 ep1d_add_cli_test(cli_run_bad_set COMMAND run verification/scenes/piston.json --set scheme.riemann=roe
-  LABELS scheme cli WILL_FAIL)
+  LABELS scheme cli EXIT_CODE 2)
 # A piston at 10 km/s crushes copper past the EOS singularity: the run stops naming cell, step, t.
 ep1d_add_cli_test(cli_run_blow_up COMMAND run verification/scenes/piston.json --cells 40 --set boundaries.left.u=1e4
   LABELS scheme cli PASS_REGEX "blow-up (in cell [0-9]+ .* at step [0-9]+, t = |at node [0-9]+ between cells [0-9]+ and [0-9]+ .* at step [0-9]+, t = )")
