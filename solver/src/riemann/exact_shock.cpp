@@ -87,14 +87,22 @@ bool plastic_inner(const SideWaves& s) {
   return k == WaveKind::plastic_shock || k == WaveKind::plastic_rarefaction;
 }
 
-}  // namespace
-
-ExactShockPolicy exact_shock_policy(const State& l, const State& r, const Material& ml, const Material& mr) {
+/// Solves (l | r) exactly and calls f(x, left waves, right waves, left medium, right medium, c_l, c_r)
+/// with each side's waves outermost first and the elastic sound speeds of the initial states.
+template <class F>
+auto with_exact_sides(const State& l, const State& r, const Material& ml, const Material& mr, F&& f) {
   const ExactSolution x = exact::solve_exact(l, r, ml, mr);
   const SideWaves lw = left_of(x), rw = right_of(x);
   return with_media(ml, mr, [&](const auto& a, const auto& b) {
-    const double cl = std::sqrt(elastic_sound_speed2(a, l));
-    const double cr = std::sqrt(elastic_sound_speed2(b, r));
+    return f(x, lw, rw, a, b, std::sqrt(elastic_sound_speed2(a, l)), std::sqrt(elastic_sound_speed2(b, r)));
+  });
+}
+
+}  // namespace
+
+ExactShockPolicy exact_shock_policy(const State& l, const State& r, const Material& ml, const Material& mr) {
+  return with_exact_sides(l, r, ml, mr, [&](const ExactSolution& x, const SideWaves& lw, const SideWaves& rw,
+                                            const auto& a, const auto& b, double cl, double cr) {
     ExactShockPolicy p;
     // Step 1: predictor speeds = the outermost exact waves (only the classification depends on them,
     // and the policy supplies that).
@@ -114,11 +122,8 @@ ExactShockPolicy exact_shock_policy(const State& l, const State& r, const Materi
 }
 
 SpeedPair exact_shock_speeds(const State& l, const State& r, const Material& ml, const Material& mr) {
-  const ExactSolution x = exact::solve_exact(l, r, ml, mr);
-  const SideWaves lw = left_of(x), rw = right_of(x);
-  return with_media(ml, mr, [&](const auto& a, const auto& b) {
-    const double cl = std::sqrt(elastic_sound_speed2(a, l));
-    const double cr = std::sqrt(elastic_sound_speed2(b, r));
+  return with_exact_sides(l, r, ml, mr, [&](const ExactSolution& x, const SideWaves& lw, const SideWaves& rw,
+                                            const auto& a, const auto& b, double cl, double cr) {
     return SpeedPair{inner_speed(lw.w.data(), lw.n, with_energy(a, l), x.left_star, -1.0, cl, true),
                      inner_speed(rw.w.data(), rw.n, with_energy(b, r), x.right_star, +1.0, cr, true)};
   });

@@ -471,14 +471,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           linf.push_back(n.Linf);
         }
         const auto o1 = pairwise_orders(l1, a.result.h), oi = pairwise_orders(linf, a.result.h);
-        const PublishedField& pf = paper.at(std::string(name_of(fields[f])));
-        const auto paper_level = [&](std::size_t n) -> std::optional<std::size_t> {
-          const auto it = std::find(paper.cells.begin(), paper.cells.end(), n);
-          if (it == paper.cells.end()) return std::nullopt;
-          return static_cast<std::size_t>(it - paper.cells.begin());
-        };
+        const PublishedField& pf = paper.at(fields[f]);
         for (std::size_t k = 0; k < l1.size(); ++k) {
-          const auto lv = paper_level(a.result.cells[k]);
+          const auto lv = paper.find_level(a.result.cells[k]);
           const auto paper_value = [&](const std::vector<double>& e) { return lv ? sci(e[*lv]) : std::string("—"); };
           const auto paper_order = [&](const std::vector<double>& e) {
             if (!lv || *lv == 0) return std::string("—");
@@ -535,7 +530,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       for (double x : pairwise_orders(l1, std::vector<double>(p.h.begin(), p.h.begin() + 4))) o += (o.empty() ? "" : ", ") + fix(x);
       return o;
     };
-    const auto paper_orders = [&](const char* field) {
+    const auto paper_orders = [&](Field field) {
       const auto& e = paper.at(field).L1;
       std::vector<double> h;
       for (std::size_t n : paper.cells) h.push_back(1.0 / double(n));
@@ -545,9 +540,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     };
     const std::size_t at400 = paper.level(400);
     headline.push_back("Table 5.1 (primitive WENO3, ref N = 2000): L1 at N = 400 ρ " + sci(field_l1(p, Field::rho, 3)) +
-                       " (paper " + sci(paper.at("rho").L1[at400]) + "), s_xx " + sci(field_l1(p, Field::s_xx, 3)) +
-                       " (paper " + sci(paper.at("s_xx").L1[at400]) + "); L1 orders ρ " + orders(Field::rho) + " (paper " +
-                       paper_orders("rho") + "), s_xx " + orders(Field::s_xx) + " (paper " + paper_orders("s_xx") + ").");
+                       " (paper " + sci(paper.at(Field::rho).L1[at400]) + "), s_xx " + sci(field_l1(p, Field::s_xx, 3)) +
+                       " (paper " + sci(paper.at(Field::s_xx).L1[at400]) + "); L1 orders ρ " + orders(Field::rho) + " (paper " +
+                       paper_orders(Field::rho) + "), s_xx " + orders(Field::s_xx) + " (paper " + paper_orders(Field::s_xx) + ").");
   }
 
   // ---- mhllcep-vs-hllce.md ----

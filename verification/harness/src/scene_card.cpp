@@ -61,10 +61,9 @@ PublishedTable parse_published(const io::Json& j, const std::string& path) {
   }
   io::ObjectReader fields(r.at("fields"), r.path("fields"));
   for (const auto& [name, value] : fields.json().items()) {
-    if (name != "rho" && name != "u" && name != "p" && name != "s_xx" && name != "sigma")
-      throw InputError(fields.path(name), "unknown field; expected rho, u, p, s_xx or sigma");
+    const Field field = parse_choice<Field>(name, fields.path(name));
     io::ObjectReader f(fields.at(name), fields.path(name));
-    t.fields.push_back({name, positive_list(f.at("L1"), f.path("L1"), t.cells.size()),
+    t.fields.push_back({field, positive_list(f.at("L1"), f.path("L1"), t.cells.size()),
                         positive_list(f.at("Linf"), f.path("Linf"), t.cells.size())});
     f.finish();
   }
@@ -75,15 +74,20 @@ PublishedTable parse_published(const io::Json& j, const std::string& path) {
 
 }  // namespace
 
-const PublishedField& PublishedTable::at(const std::string& field) const {
+const PublishedField& PublishedTable::at(Field field) const {
   for (const auto& f : fields)
     if (f.field == field) return f;
-  throw InputError("published.fields", "no published figures for \"" + field + "\"");
+  throw InputError("published.fields", "no published figures for \"" + std::string(name_of(field)) + "\"");
+}
+
+std::optional<std::size_t> PublishedTable::find_level(std::size_t n) const noexcept {
+  const auto it = std::find(cells.begin(), cells.end(), n);
+  if (it == cells.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - cells.begin());
 }
 
 std::size_t PublishedTable::level(std::size_t n) const {
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    if (cells[i] == n) return i;
+  if (const auto i = find_level(n)) return *i;
   throw InputError("published.cells", "no published figures at N = " + std::to_string(n));
 }
 

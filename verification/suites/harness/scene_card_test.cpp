@@ -61,7 +61,8 @@ TEST_F(BadCard, AValidCardLoadsAndAMissingCardIsTheDefault) {
             "");
   const auto card = load_scene_card(dir_.string(), "demo");
   ASSERT_TRUE(card.published.has_value());
-  EXPECT_EQ(card.published->at("rho").L1[1], 2e-6);
+  EXPECT_EQ(card.published->at(ep1d::harness::Field::rho).L1[1], 2e-6);
+  EXPECT_EQ(card.published->find_level(400), std::nullopt);
   EXPECT_EQ(card.published->level(100), 1u);
   fs::remove(dir_ / "cards" / "demo.json");
   const auto fallback = load_scene_card(dir_.string(), "demo");

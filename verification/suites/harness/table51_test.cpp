@@ -47,7 +47,7 @@ const std::vector<Paper>& paper_table() {
     std::vector<Paper> out;
     if (!card.published) return out;
     const std::size_t i = card.published->level(400);
-    for (const auto& f : card.published->fields) out.push_back({f.field, f.L1[i]});
+    for (const auto& f : card.published->fields) out.push_back({std::string(ep1d::name_of(f.field)), f.L1[i]});
     return out;
   }();
   return table;

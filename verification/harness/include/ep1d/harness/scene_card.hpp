@@ -15,11 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "ep1d/harness/reference.hpp"
+
 namespace ep1d::harness {
 
 /// One field's published norms at the table's resolutions.
 struct PublishedField {
-  std::string field;         ///< "rho", "u", "p", "s_xx"
+  Field field;
   std::vector<double> L1;    ///< one per resolution
   std::vector<double> Linf;  ///< one per resolution
 };
@@ -32,7 +34,9 @@ struct PublishedTable {
   std::vector<PublishedField> fields;
 
   /// The field's entry; throws InputError when the table has no such field.
-  [[nodiscard]] const PublishedField& at(const std::string& field) const;
+  [[nodiscard]] const PublishedField& at(Field field) const;
+  /// Index of N in `cells`, if the table has that resolution.
+  [[nodiscard]] std::optional<std::size_t> find_level(std::size_t n) const noexcept;
   /// Index of N in `cells`; throws InputError when the table has no such resolution.
   [[nodiscard]] std::size_t level(std::size_t n) const;
 };
