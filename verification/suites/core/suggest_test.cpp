@@ -150,3 +150,22 @@ TEST(Suggestions, LayerMaterialFromTheScenesTable) {
 
 }  // namespace
 }  // namespace ep1d
+
+namespace ep1d {
+namespace {
+
+TEST(NameList, QuotesAndJoinsKnownNamesForAMessage) {
+  const std::vector<std::string> none, one{"a"}, two{"a", "b"}, three{"full", "fast", "tiny"};
+  EXPECT_EQ(name_list(none), "");
+  EXPECT_EQ(name_list(one), "\"a\"");
+  EXPECT_EQ(name_list(two), "\"a\" or \"b\"");
+  EXPECT_EQ(name_list(three), "\"full\", \"fast\" or \"tiny\"");
+  struct Entry {
+    std::string_view name;
+  };
+  const Entry table[] = {{"cells"}, {"set"}};
+  EXPECT_EQ(name_list(table, &Entry::name, "--"), "\"--cells\" or \"--set\"");
+}
+
+}  // namespace
+}  // namespace ep1d

@@ -2,8 +2,9 @@
 //   unknown material "aluminum"; built-in materials are ...; did you mean "aluminium"?
 //
 // Every lookup of a name in a fixed set (registry choices, built-in materials, EOS types, JSON
-// keys, command-line options, commands and sub-commands) appends `did_you_mean(name, known)` to
-// its message, after the list of the known names, so the wording is the same everywhere.
+// keys, command-line options, commands and sub-commands) lists the known names with
+// `name_list(known)` ("a", "b" or "c") and appends `did_you_mean(name, known)` after it, so the
+// wording is the same everywhere.
 #pragma once
 
 #include <algorithm>
@@ -67,6 +68,26 @@ template <class Range, class Proj = std::identity>
     best_distance = d;
   }
   return best;
+}
+
+/// The names of `candidates` quoted and joined for a message: `"a", "b" or "c"` (`"a"` alone, `"a"
+/// or "b"` for two, "" for none). `proj` maps an element to its name, as for `nearest_name`;
+/// `prefix` is written before each name (e.g. "--" for options).
+template <class Range, class Proj = std::identity>
+[[nodiscard]] std::string name_list(const Range& candidates, Proj proj = {}, std::string_view prefix = {}) {
+  std::size_t count = 0;
+  for ([[maybe_unused]] const auto& c : candidates) ++count;
+  std::string out;
+  std::size_t i = 0;
+  for (const auto& c : candidates) {
+    if (i) out += (i + 1 == count) ? " or " : ", ";
+    out += '"';
+    out += prefix;
+    out += std::string_view(std::invoke(proj, c));
+    out += '"';
+    ++i;
+  }
+  return out;
 }
 
 /// `; did you mean "X"?` for the nearest close candidate (`prefix` written before it, e.g. "--" for
