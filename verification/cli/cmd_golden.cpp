@@ -43,17 +43,7 @@ struct Dirs {
 std::vector<harness::GoldenEntry> select(const Dirs& d, std::span<const std::string> selection) {
   auto entries = harness::golden_entries(d.scenes, selection);
   if (d.variants.empty()) return entries;
-  for (const auto& v : d.variants) {
-    bool known = false;
-    for (const auto& gv : harness::golden_variants()) known = known || gv.name == v;
-    if (!known) {
-      std::string list;
-      for (const auto& gv : harness::golden_variants())
-        list.append(list.empty() ? "\"" : ", \"").append(gv.name).append("\"");
-      throw InputError("--variants", "unknown golden variant \"" + v + "\"; expected " + list +
-                                         did_you_mean(v, harness::golden_variants(), &harness::GoldenVariant::name));
-    }
-  }
+  for (const auto& v : d.variants) (void)harness::find_variant(v, "--variants", "golden variant");
   std::erase_if(entries, [&](const harness::GoldenEntry& e) {
     return std::find(d.variants.begin(), d.variants.end(), e.variant->name) == d.variants.end();
   });

@@ -18,25 +18,6 @@
 namespace ep1d::harness {
 namespace {
 
-constexpr std::array<std::string_view, 1> kMhllcep{"scheme.riemann=mhllcep"};
-constexpr std::array<std::string_view, 1> kHllce{"scheme.riemann=hllce"};
-constexpr std::array<std::string_view, 3> kMhllcepFirst{"scheme.riemann=mhllcep", "scheme.reconstruction=first-order",
-                                                        "scheme.time=euler"};
-constexpr std::array<std::string_view, 3> kHllceFirst{"scheme.riemann=hllce", "scheme.reconstruction=first-order",
-                                                      "scheme.time=euler"};
-constexpr std::array<std::string_view, 0> kNone{};
-
-// The named variants; which of them a scene is held to is its card's (scene_card.hpp). The
-// reference variant is for scenes that need a fine-mesh reference (Wilkins to 5 us: MODEL.md
-// section 5, exact only until ~0.8 us; the paper used N = 4000, the harness 8000).
-constexpr std::array<GoldenVariant, 5> kVariants{{
-    {"mhllcep", kMhllcep, 0, "the scene's scheme with MHLLCEP"},
-    {"hllce", kHllce, 0, "the scene's scheme with HLLCE"},
-    {"mhllcep-first-order", kMhllcepFirst, 0, "first order (Godunov + forward Euler) with MHLLCEP"},
-    {"hllce-first-order", kHllceFirst, 0, "first order (Godunov + forward Euler) with HLLCE"},
-    {"reference", kNone, 8000, "fine-mesh reference (N = 8000), the scene's scheme"},
-}};
-
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -47,8 +28,6 @@ std::string utc_now() {
 }
 
 }  // namespace
-
-std::span<const GoldenVariant> golden_variants() { return kVariants; }
 
 std::string json_digest(const io::Json& j) {
   const std::string text = j.dump();
@@ -81,7 +60,7 @@ std::vector<GoldenEntry> golden_entries(const std::string& scenes_dir, std::span
       return std::find(card.golden_fast.begin(), card.golden_fast.end(), v) != card.golden_fast.end() ||
              std::find(card.golden_slow.begin(), card.golden_slow.end(), v) != card.golden_slow.end();
     };
-    for (const auto& v : kVariants)
+    for (const auto& v : variants())
       if (held(v.name)) all.push_back({scene + "/" + std::string(v.name), scene, f.string(), &v});
   }
   if (selection.empty()) return all;

@@ -9,6 +9,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/harness/golden.hpp"
 #include "ep1d/harness/scene_card.hpp"
+#include "ep1d/harness/variants.hpp"
 
 namespace {
 
@@ -25,9 +26,59 @@ TEST(SceneCards, EverySceneOfTheRepositoryHasAValidCard) {
     const auto card = load_scene_card(EP1D_SCENES_DIR, scene);
     EXPECT_EQ(card.scene, scene);
     EXPECT_FALSE(card.golden_fast.empty()) << scene << ": every scene has fast-tier goldens";
+    for (const auto& b : card.bands) EXPECT_FALSE(b.why.empty()) << scene << " " << b.variant;
+    for (const auto& b : card.exact_bounds) EXPECT_FALSE(b.why.empty()) << scene << " " << b.name;
     ++scenes;
   }
   EXPECT_GE(scenes, 7u);
+}
+
+TEST(SceneCards, TheRepositorysCardsCarryTheirPromises) {
+  // The order bands and bounds the scheme suites generate their tests from (convergence_test.cpp,
+  // exact_comparison_test.cpp): 43 bands on the four shock scenes with exact solutions, 4 bounds.
+  std::size_t bands = 0, bounds = 0;
+  for (const auto& card : ep1d::harness::load_scene_cards(EP1D_SCENES_DIR)) {
+    bands += card.bands.size();
+    bounds += card.exact_bounds.size();
+    for (const auto& b : card.bands) {
+      EXPECT_EQ(card.ladder(b.ladder).reference.kind, ep1d::harness::ReferenceKind::exact) << card.scene;
+      EXPECT_EQ(b.min_order.size(), 4u) << card.scene << " " << b.variant << ": every band holds rho, u, p, s_xx";
+    }
+  }
+  EXPECT_EQ(bands, 43u);
+  EXPECT_EQ(bounds, 4u);
+  const auto piston = load_scene_card(EP1D_SCENES_DIR, "piston");
+  ASSERT_TRUE(piston.acceptance.has_value());
+  EXPECT_EQ(piston.acceptance->for_reconstruction(ep1d::Reconstruction::weno3), 0.8);
+  EXPECT_EQ(piston.acceptance->for_reconstruction(ep1d::Reconstruction::first_order), 0.4);
+  EXPECT_EQ(piston.ladder("required").cells, (std::vector<std::size_t>{100, 200, 400, 800}));
+  ASSERT_TRUE(piston.report.has_value());
+  EXPECT_TRUE(piston.report->covers("work-precision"));
+  const auto wilkins = load_scene_card(EP1D_SCENES_DIR, "wilkins");
+  EXPECT_EQ(wilkins.ladder("required").reference.kind, ep1d::harness::ReferenceKind::file);
+  EXPECT_EQ(wilkins.ladder("required").reference.golden, "reference");
+  const auto accuracy = load_scene_card(EP1D_SCENES_DIR, "accuracy");
+  EXPECT_EQ(accuracy.ladder("table").reference.cells, 2000u);
+  EXPECT_EQ(accuracy.ladder("smooth").cells, (std::vector<std::size_t>{50, 100, 200, 400, 800}));
+}
+
+TEST(Variants, OneTableNamesEverySetList) {
+  using ep1d::harness::find_variant;
+  EXPECT_EQ(ep1d::harness::variant_sets(find_variant("mhllcep-z4", "v")),
+            (std::vector<std::string>{"scheme.riemann=mhllcep", "scheme.weights=z4"}));
+  EXPECT_EQ(find_variant("reference", "v").cells, 8000u);
+  std::string msg;
+  try {
+    (void)find_variant("mhllcep-z5", "orders.bands[0].variant");
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("orders.bands[0].variant"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown variant \"mhllcep-z5\"; expected \"mhllcep\", \"hllce\", "), std::string::npos) << msg;
+  EXPECT_NE(msg.find(" or \""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean \"mhllcep-z4\"?"), std::string::npos) << msg;
+  for (std::size_t i = 0; i < ep1d::harness::variants().size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(ep1d::harness::variants()[i].name, ep1d::harness::variants()[j].name);
 }
 
 class BadCard : public ::testing::Test {
@@ -98,6 +149,79 @@ TEST_F(BadCard, EveryDefectNamesTheFileAndTheField) {
   expect(std::string(R"({"scene": "demo", "golden": {"fast": ["hllce"]}, )") +
              R"("published": {"source": "s", "normalisation": "relative", "cells": [50, 100], "fields": {}}})",
          "published.normalisation");
+}
+
+TEST_F(BadCard, LaddersBandsBoundsAndReportsAreStrictToo) {
+  const std::string file = (dir_ / "cards" / "demo.json").string();
+  const auto expect = [&](const std::string& body, const std::string& fragment) {
+    const std::string msg = load(R"({"scene": "demo", "golden": {"fast": ["mhllcep"], "slow": ["reference"]}, )" + body + "}");
+    EXPECT_NE(msg.find(file), std::string::npos) << msg;
+    EXPECT_NE(msg.find(fragment), std::string::npos) << "expected \"" << fragment << "\" in: " << msg;
+  };
+  const std::string ladders = R"("reference": {"kind": "exact"}, "ladders": {"required": [100, 200, 400]})";
+  const auto band = [&](const std::string& fields) { return ladders + R"(, "orders": {"bands": [{)" + fields + "}]}"; };
+  // A valid card with every section loads.
+  EXPECT_EQ(load(R"({"scene": "demo", "golden": {"fast": ["mhllcep"]}, )" + ladders +
+                 R"(, "orders": {"acceptance": {"ladder": "required", "min_order": {"weno3": 0.8}, "why": "w"},)"
+                 R"( "bands": [{"variant": "hllce-z4", "ladder": "required", "min_order": {"u": 0.7}, "why": "w"}]},)"
+                 R"( "exact_bounds": [{"name": "b", "variant": "hllce", "cells": 400, "min_l1": 2, "of": "mhllcep", "why": "w"}],)"
+                 R"( "report": {"rank": 1, "ladder": "required", "sections": ["scheme-level"]}})"),
+            "");
+  const auto card = load_scene_card(dir_.string(), "demo");
+  ASSERT_EQ(card.bands.size(), 1u);
+  ASSERT_EQ(card.bands[0].min_order.size(), 1u);
+  EXPECT_EQ(card.bands[0].min_order[0].field, ep1d::harness::Field::u);
+  EXPECT_EQ(ep1d::harness::band_id(card, card.bands[0]), "demo_hllce_z4_required");
+  ASSERT_EQ(card.exact_bounds.size(), 1u);
+  EXPECT_EQ(card.exact_bounds[0].l1.size(), 4u);  // a number: every measured field
+  EXPECT_FALSE(card.exact_bounds[0].at_most);
+
+  expect(R"("reference": {"kind": "exact"}, "ladders": {"required": [100, 100, 400]})", "ladders.required[1]");
+  expect(R"("reference": {"kind": "exact"}, "ladders": {"required": [100]})", "ladders.required");
+  expect(R"("reference": {"kind": "exact"}, "ladders": {"required": [100, -200]})", "ladders.required[1]");
+  expect(R"("ladders": {"required": [100, 200]})", "needs the card's \"reference\"");
+  expect(R"("reference": {"kind": "exakt"})", "did you mean \"exact\"");
+  expect(R"("reference": {"kind": "fine-mesh"})", "reference.cells");
+  expect(R"("ladders": {"fine": {"cells": [50, 100], "reference": {"kind": "fine-mesh", "cells": 100}}})", "ladders.fine");
+  expect(R"("ladders": {"fine": {"cells": [50, 100], "reference": {"kind": "file", "golden": "hllce"}}})",
+         "not one of the card's golden variants");
+  expect(R"("ladders": {"fine": {"cells": [50, 100], "referense": {"kind": "exact"}}})", "ladders.fine.referense");
+  expect(band(R"("variant": "mhllcep-z5", "ladder": "required", "min_order": 0.8, "why": "w")"),
+         "orders.bands[0].variant: unknown variant \"mhllcep-z5\"");
+  expect(band(R"("variant": "mhllcep-z5", "ladder": "required", "min_order": 0.8, "why": "w")"), "did you mean \"mhllcep-z4\"");
+  expect(band(R"("variant": "mhllcep", "ladder": "requried", "min_order": 0.8, "why": "w")"), "orders.bands[0].ladder");
+  expect(band(R"("variant": "mhllcep", "ladder": "requried", "min_order": 0.8, "why": "w")"), "did you mean \"required\"");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": "0.8", "why": "w")"), "orders.bands[0].min_order");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": {"sigma": 0.8}, "why": "w")"),
+         "orders.bands[0].min_order.sigma: not a measured field");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": {"rh": 0.8}, "why": "w")"), "did you mean \"rho\"");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": -0.8, "why": "w")"), "orders.bands[0].min_order");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": 0.8)"), "orders.bands[0].why");
+  expect(band(R"("variant": "mhllcep", "ladder": "required", "min_order": 0.8, "why": "w", "wy": 1)"), "orders.bands[0].wy");
+  expect(ladders + R"(, "orders": {"bands": [{"variant": "mhllcep", "ladder": "required", "min_order": 0.8, "why": "w"},)"
+                   R"( {"variant": "mhllcep", "ladder": "required", "min_order": 0.7, "why": "w"}]})",
+         "orders.bands[1].variant: a second band");
+  expect(R"("ladders": {"fine": {"cells": [50, 100], "reference": {"kind": "fine-mesh", "cells": 400}}},)"
+         R"( "orders": {"bands": [{"variant": "mhllcep", "ladder": "fine", "min_order": 0.8, "why": "w"}]})",
+         "measured against the exact solution");
+  expect(ladders + R"(, "orders": {"acceptance": {"ladder": "required", "min_order": {"weno": 0.8}, "why": "w"}})",
+         "orders.acceptance.min_order.weno");
+  expect(ladders + R"(, "orders": {"bandz": []})", "orders.bandz");
+  expect(R"("exact_bounds": [{"name": "b", "variant": "mhllcep", "cells": 400, "max_l1": 1, "min_l1": 1, "why": "w"}])",
+         "exact_bounds[0]: expected exactly one of");
+  expect(R"("exact_bounds": [{"name": "B b", "variant": "mhllcep", "cells": 400, "max_l1": 1, "why": "w"}])",
+         "exact_bounds[0].name");
+  expect(R"("exact_bounds": [{"name": "b", "variant": "mhllcep", "cells": 0, "max_l1": 1, "why": "w"}])",
+         "exact_bounds[0].cells");
+  expect(R"("exact_bounds": [{"name": "b", "variant": "mhllcep", "cells": 400, "max_l1": 1, "of": "hlce", "why": "w"}])",
+         "exact_bounds[0].of");
+  expect(R"("exact_bounds": [{"name": "b", "variant": "mhllcep", "cells": 400, "max_l1": 1, "why": "w"},)"
+         R"( {"name": "b", "variant": "hllce", "cells": 400, "max_l1": 1, "why": "w"}])",
+         "exact_bounds[1].name");
+  expect(ladders + R"(, "report": {"rank": 1, "ladder": "required", "sections": ["scheme-levle"]})",
+         "report.sections[0]: unknown report section \"scheme-levle\"; expected \"scheme-level\" or \"work-precision\"");
+  expect(ladders + R"(, "report": {"rank": 1.5, "ladder": "required", "sections": ["scheme-level"]})", "report.rank");
+  expect(ladders + R"(, "report": {"rank": 1, "ladder": "fine", "sections": ["scheme-level"]})", "report.ladder");
 }
 
 }  // namespace

@@ -7,11 +7,11 @@
 // golden/tolerances.json (harness/golden_diff.hpp). `approve` is the only writer: it writes
 // atomically and appends one line per golden to golden/approvals.jsonl (what, when, why).
 //
-// Variants (which of them a scene is held to, and in which test tier, is its scene card's:
-// verification/scenes/cards/SCENE.json, harness/scene_card.hpp):
-//   mhllcep, hllce                           the scene's own scheme with that Riemann solver
-//   mhllcep-first-order, hllce-first-order   reconstruction first-order + forward Euler
-//   reference                                the scene's scheme on a fine mesh (cells below)
+// A golden's variant is a named variant of harness/variants.hpp (the one table of `--set` lists);
+// which variants a scene is held to, and in which test tier, is its scene card's
+// (verification/scenes/cards/SCENE.json, harness/scene_card.hpp). The shock scenes' cards hold
+// mhllcep, hllce, mhllcep-first-order and hllce-first-order; Wilkins' also `reference` (its scheme
+// at N = 8000, the variant's fixed resolution).
 #pragma once
 
 #include <cstddef>
@@ -21,24 +21,16 @@
 #include <vector>
 
 #include "ep1d/harness/golden_diff.hpp"
+#include "ep1d/harness/variants.hpp"
 #include "ep1d/io/json_reader.hpp"
 
 namespace ep1d::harness {
-
-struct GoldenVariant {
-  std::string_view name;
-  std::span<const std::string_view> sets;  ///< --set overrides, PATH=VALUE
-  std::size_t cells;                       ///< 0: the scene's own resolution
-  std::string_view summary;
-};
-
-[[nodiscard]] std::span<const GoldenVariant> golden_variants();
 
 struct GoldenEntry {
   std::string id;          ///< "piston/mhllcep"
   std::string scene;       ///< scene name (file stem)
   std::string scene_file;  ///< path of the scene file
-  const GoldenVariant* variant;
+  const Variant* variant;
 };
 
 /// All golden ids for the scenes in `scenes_dir` (sorted), or those of the given scenes / ids.
