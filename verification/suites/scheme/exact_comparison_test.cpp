@@ -1,15 +1,21 @@
 // The scheme against the exact solver (ep1d/exact) on the scenes that are Riemann or half-Riemann
-// problems up to t_end: piston (half problem), impact-elastic, impact-plastic, wilkins-early, and
-// a free-surface release (half problem). L1 = sum over cells |q - q_exact(x_i)| dx_i at the
-// Eulerian cell centres.
+// problems up to t_end: the error bounds of the scene cards (verification/scenes/cards/SCENE.json,
+// "exact_bounds"; harness/scene_card.hpp: the authors' code's errors, MHLLCEP against HLLCE, each
+// with why), one test per bound named SCENE_BOUND; and a free-surface release (half problem, a
+// scene of its own below). L1 = sum over cells |q - q_exact(x_i)| dx_i at the Eulerian cell centres.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "ep1d/core/error.hpp"
 #include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/scene_card.hpp"
+#include "ep1d/harness/variants.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "exact_reference.hpp"
 #include "scheme_test_support.hpp"
@@ -17,46 +23,54 @@
 namespace ep1d::scheme {
 namespace {
 
-test::L1Errors errors_at(const std::string& scene, std::size_t n, const std::vector<std::string>& sets = {}) {
-  return test::l1_errors_at(scene, n, sets);
+struct Bound {
+  std::string id;  ///< SCENE_NAME (dashes as underscores), or "cards" when they fail to load
+  std::string scene;
+  harness::ErrorBound bound;
+  std::string error;  ///< the cards' InputError, when they fail to load
+};
+
+std::vector<Bound> card_bounds() {
+  std::vector<Bound> out;
+  try {
+    for (const auto& card : harness::load_scene_cards(EP1D_SCENES_DIR))
+      for (const auto& b : card.exact_bounds) {
+        std::string id = card.scene + "_" + b.name;
+        std::replace(id.begin(), id.end(), '-', '_');
+        out.push_back({id, card.scene, b, {}});
+      }
+  } catch (const InputError& e) {
+    out = {{"cards", {}, {}, e.what()}};  // scene_card_test names the defect too
+  }
+  return out;
 }
 
-// ---- At N = 400 against the authors' code (the bounds are the authors' own code measured on this
-// machine: piston L1(u) 0.138, L1(p) 4.69e6; impact-plastic 1.54e-2, 3.06e5). With the z4 weights
-// ep1d beats it on both scenes (measured piston 0.098 / 3.39e6, impact-plastic 1.24e-2 / 2.43e5).
-// The default weights (z-squared) beat it on the piston (0.132 / 4.48e6) and are up to 2 % behind on
-// impact-plastic (1.573e-2 / 3.04e5): they smear the plastic shocks over one more cell, the price of
-// plateaus that converge on every family member (reports/families.md). The default is held to
-// 1.05x the authors' figure there: its measured value with a 3 % margin, so a regression of the
-// default's accuracy still fails.
-TEST(ExactComparison, PistonAtN400BeatsTheAuthorsCode) {
-  const auto e = errors_at("piston", 400);
-  EXPECT_LE(e.q[1], 0.138);
-  EXPECT_LE(e.q[2], 4.69e6);
+std::string bound_name(const ::testing::TestParamInfo<Bound>& info) { return info.param.id; }
+
+class ExactComparison : public ::testing::TestWithParam<Bound> {};
+
+TEST_P(ExactComparison, L1ErrorsWithinTheCardsBound) {
+  const Bound& c = GetParam();
+  ASSERT_TRUE(c.error.empty()) << c.error;
+  const harness::ErrorBound& b = c.bound;
+  const auto e = test::l1_errors_at(c.scene, b.cells, harness::variant_sets(b.variant, "variant"));
+  test::L1Errors of;
+  if (!b.of.empty()) of = test::l1_errors_at(c.scene, b.cells, harness::variant_sets(b.of, "variant"));
+  for (const auto& [field, value] : b.l1) {
+    const auto k = static_cast<std::size_t>(field);  // rho, u, p, s_xx: L1Errors' order
+    const double bound = b.of.empty() ? b.times * value : b.times * value * of.q[k];
+    std::printf("%s %s N = %zu: L1 %s %.4e, bound %s %.4e\n", c.scene.c_str(), b.variant.c_str(), b.cells,
+                test::kFieldNames[k], e.q[k], b.at_most ? "<=" : ">=", bound);
+    if (b.at_most)
+      EXPECT_LE(e.q[k], bound) << test::kFieldNames[k];
+    else
+      EXPECT_GE(e.q[k], bound) << test::kFieldNames[k];
+  }
 }
 
-TEST(ExactComparison, ImpactPlasticAtN400WithZ4WeightsBeatsTheAuthorsCode) {
-  const auto e = errors_at("impact-plastic", 400, {"scheme.weights=z4"});
-  EXPECT_LE(e.q[1], 1.54e-2);
-  EXPECT_LE(e.q[2], 3.06e5);
-}
+INSTANTIATE_TEST_SUITE_P(Cards, ExactComparison, ::testing::ValuesIn(card_bounds()), bound_name);
 
-TEST(ExactComparison, ImpactPlasticAtN400IsWithinFivePercentOfTheAuthorsCode) {
-  const auto e = errors_at("impact-plastic", 400);
-  EXPECT_LE(e.q[1], 1.05 * 1.54e-2);
-  EXPECT_LE(e.q[2], 1.05 * 3.06e5);
-}
-
-TEST(ExactComparison, MhllcepBeatsHllceOnTheMultiMaterialPlasticImpact) {
-  // The paper's point (section 5.5): with physical yield strengths HLLCE's sigma* jumps at the
-  // contact and its errors in rho, u, p stay large and barely decrease with N (N = 100 ... 800:
-  // rho 7.4e-2 -> 5.3e-2). Asserted: at least 2x those of MHLLCEP at N = 400.
-  const auto m = errors_at("impact-plastic", 400);
-  const auto h = errors_at("impact-plastic", 400, {"scheme.riemann=hllce"});
-  for (int k = 0; k < 3; ++k) EXPECT_GE(h.q[k], 2.0 * m.q[k]) << test::kFieldNames[k];
-}
-
-TEST(ExactComparison, FreeSurfaceReproducesTheExactRelease) {
+TEST(FreeSurface, ReproducesTheExactRelease) {
   // A copper slab at rest, p = 1 GPa, s = -60 MPa (on the compression yield surface), free on the
   // left: the exact release is an elastic fan followed by a plastic fan (the exact free-surface
   // half problem). The free-node treatment (sigma* = 0, u* from the one-sided problem) must
