@@ -27,6 +27,7 @@
 #include "ep1d/io/model_json.hpp"
 #include "ep1d/harness/provenance.hpp"
 #include "ep1d/harness/scene_card.hpp"
+#include "ep1d/harness/variants.hpp"
 #include "ep1d/io/scene_json.hpp"
 #include "ep1d/riemann/riemann.hpp"
 
@@ -176,27 +177,15 @@ void riemann_section(const ReportSpec& spec, std::ostream& md, std::vector<std::
 
 // ---- Studies ---------------------------------------------------------------------------------
 
-struct Config {
-  std::string label;
-  std::vector<std::string> sets;
-};
-
-const std::vector<Config>& configs() {
-  static const std::vector<Config> c = {
-      {"mhllcep weno3", {"scheme.riemann=mhllcep"}},
-      {"hllce weno3", {"scheme.riemann=hllce"}},
-      {"mhllcep weno3-liu (paper)", {"scheme.riemann=mhllcep", "scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}},
-      {"mhllcep weno3-z4", {"scheme.riemann=mhllcep", "scheme.weights=z4"}},
-      {"hllce weno3-z4", {"scheme.riemann=hllce", "scheme.weights=z4"}},
-      {"mhllcep first-order", {"scheme.riemann=mhllcep", "scheme.reconstruction=first-order", "scheme.time=euler"}},
-      {"hllce first-order", {"scheme.riemann=hllce", "scheme.reconstruction=first-order", "scheme.time=euler"}},
-  };
-  return c;
-}
+/// The scheme-level studies' variants (harness/variants.hpp), in the reports' row order.
+constexpr std::string_view kSceneLevelVariants[] = {"mhllcep",    "hllce",    "paper",
+                                                    "mhllcep-z4", "hllce-z4", "mhllcep-first-order",
+                                                    "hllce-first-order"};
 
 struct SceneStudy {
   std::string scene;
-  std::string config;
+  std::string variant;
+  std::string config;  ///< the variant's label
   StudyResult result;
 };
 
@@ -230,11 +219,14 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     std::vector<std::string> sets;
     bool full;  ///< the full tier's ladder (else without its finest level)
   };
+  const auto config = [](std::string label, std::string_view variant, bool full) {
+    return FamilyConfig{std::move(label), variant_sets(variant, "variant"), full};
+  };
   const std::vector<FamilyConfig> cfgs = {
-      {"default (MHLLCEP, z-squared weights)", {}, true},
-      {"the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, false},
-      {"HLLCE (z-squared weights)", {"scheme.riemann=hllce"}, false},
-      {"MHLLCEP, z4 weights", {"scheme.weights=z4"}, false},
+      config("default (MHLLCEP, z-squared weights)", "default", true),
+      config("the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", "paper", false),
+      config("HLLCE (z-squared weights)", "hllce", false),
+      config("MHLLCEP, z4 weights", "mhllcep-z4", false),
   };
   const fs::path dir = fs::path(spec.scenes_dir).parent_path() / "families";
   std::vector<fs::path> files;
@@ -370,58 +362,68 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
 
   // 1. Accuracy (Table 5.1).
   progress("accuracy ladders (Table 5.1)");
-  const std::string acc_file = (fs::path(spec.scenes_dir) / "accuracy.json").string();
-  const std::vector<std::size_t> acc_cells{50, 100, 200, 400, 800};
   struct AccStudy {
     std::string label;
     StudySpec spec;
     StudyResult result;
   };
+  // The accuracy card's ladders and the variants' overrides; the paper's normalisation, one thread each.
+  const auto acc_study = [&](std::string label, std::string_view ladder, std::string_view variant) {
+    StudySpec st = card_study(spec.scenes_dir, spec.golden_dir, accuracy_card, accuracy_card.ladder(ladder), variant);
+    st.normalisation = Normalisation::paper;
+    st.threads = 1;
+    return AccStudy{std::move(label), std::move(st), {}};
+  };
   std::vector<AccStudy> acc = {
-      {"primitive, liu weights, ref N=2000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
-      {"characteristic, liu weights (the paper's configuration), ref N=2000", {acc_file, {"scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
-      {"characteristic, z4 weights, ref N=2000", {acc_file, {"scheme.weights=z4"}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
-      {"primitive, liu weights, ref N=8000", {acc_file, {"scheme.variables=primitive", "scheme.weights=liu"}, acc_cells, ReferenceKind::fine_mesh, 8000, {}, Normalisation::paper, 1, {}}, {}},
-      {"characteristic, z-squared weights (the default), ref N=2000", {acc_file, {}, acc_cells, ReferenceKind::fine_mesh, 2000, {}, Normalisation::paper, 1, {}}, {}},
+      acc_study("primitive, liu weights, ref N=2000", "table", "mhllcep-primitive-liu"),
+      acc_study("characteristic, liu weights (the paper's configuration), ref N=2000", "table", "mhllcep-liu"),
+      acc_study("characteristic, z4 weights, ref N=2000", "table", "mhllcep-z4"),
+      acc_study("primitive, liu weights, ref N=8000", "table-8000", "mhllcep-primitive-liu"),
+      acc_study("characteristic, z-squared weights (the default), ref N=2000", "table", "default"),
   };
 
   // 1b. Every field to N = 1600 against an integer-ratio reference (N = 6400), with the reference's
   // own error estimated from the two finest levels.
-  const std::vector<std::size_t> smooth_cells{50, 100, 200, 400, 800, 1600};
   std::vector<AccStudy> smooth = {
-      {"characteristic, liu weights (the paper's weights), cell-width coefficients, average-rate", {acc_file, {"scheme.weights=liu"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
-      {"characteristic, z4 weights", {acc_file, {"scheme.weights=z4"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
-      {"the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", {acc_file, {"scheme.weights=liu", "scheme.mesh=uniform", "scheme.stress_update=rate"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
-      {"primitive variables (p of a cell the average of p), z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
-      {"primitive-eos (p of a cell the EOS of its averages), z4 weights", {acc_file, {"scheme.weights=z4", "scheme.variables=primitive-eos"}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
-      {"the default (z-squared weights)", {acc_file, {}, smooth_cells, ReferenceKind::fine_mesh, 6400, {}, Normalisation::paper, 1, {}}, {}},
+      acc_study("characteristic, liu weights (the paper's weights), cell-width coefficients, average-rate", "smooth-1600", "mhllcep-liu"),
+      acc_study("characteristic, z4 weights", "smooth-1600", "mhllcep-z4"),
+      acc_study("the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", "smooth-1600", "paper"),
+      acc_study("primitive variables (p of a cell the average of p), z4 weights", "smooth-1600", "mhllcep-primitive-z4"),
+      acc_study("primitive-eos (p of a cell the EOS of its averages), z4 weights", "smooth-1600", "mhllcep-primitive-eos-z4"),
+      acc_study("the default (z-squared weights)", "smooth-1600", "default"),
   };
 
-  // 2. Scheme-level studies on the Riemann scenes (vs exact) and Wilkins (vs its reference golden).
-  const std::vector<std::string> riemann_scenes{"piston", "impact-elastic", "impact-plastic", "impact-plastic-mirror",
-                                                "wilkins-early"};
-  const std::vector<std::size_t> ladder{100, 200, 400, 800};
+  // 2. Scheme-level studies: every scene whose card puts it in the scheme-level section, on its
+  // card's ladder against the ladder's reference (exact, or an approved golden: Wilkins to 5 us
+  // against its fine-mesh reference golden, skipped when that golden is missing), in card rank.
+  std::vector<SceneCard> report_cards;
+  for (auto& c : load_scene_cards(spec.scenes_dir))
+    if (c.report) report_cards.push_back(std::move(c));
+  std::stable_sort(report_cards.begin(), report_cards.end(),
+                   [](const SceneCard& a, const SceneCard& b) { return a.report->rank < b.report->rank; });
   std::vector<SceneStudy> studies;
   std::vector<StudySpec> specs;
-  for (const auto& scene : riemann_scenes)
-    for (const auto& c : configs()) {
-      studies.push_back({scene, c.label, {}});
-      specs.push_back({(fs::path(spec.scenes_dir) / (scene + ".json")).string(), c.sets, ladder, ReferenceKind::exact, 0, {}, Normalisation::absolute, 1, {}});
+  std::vector<std::string> profile_scenes;  // 3. profiles at N = 400 for both solvers (WENO3), every scene
+  std::map<std::string, const SceneCard*> card_of;
+  for (const auto& card : report_cards) {
+    if (!card.report->covers("scheme-level")) continue;
+    const Ladder& ladder = card.ladder(card.report->ladder);
+    bool have_reference = true;
+    for (std::string_view v : kSceneLevelVariants) {
+      StudySpec st = card_study(spec.scenes_dir, spec.golden_dir, card, ladder, v);
+      st.normalisation = Normalisation::absolute;
+      st.threads = 1;
+      if (st.reference == ReferenceKind::file && !fs::exists(st.reference_file)) {
+        have_reference = false;
+        break;
+      }
+      studies.push_back({card.scene, std::string(v), std::string(find_variant(v, "variant").label), {}});
+      specs.push_back(std::move(st));
     }
-  const std::string wilkins_ref = (fs::path(spec.golden_dir) / "wilkins" / "reference.json").string();
-  const bool have_wilkins_ref = fs::exists(wilkins_ref);
-  if (have_wilkins_ref)
-    for (const auto& c : configs()) {
-      studies.push_back({"wilkins", c.label, {}});
-      specs.push_back({(fs::path(spec.scenes_dir) / "wilkins.json").string(), c.sets, ladder, ReferenceKind::file, 0, wilkins_ref, Normalisation::absolute, 1, {}});
-    }
-
-  // 3. Profiles at N = 400 for both solvers (WENO3), every scene.
-  const std::vector<std::string> profile_scenes = [&] {
-    auto v = riemann_scenes;
-    if (have_wilkins_ref) v.push_back("wilkins");
-    return v;
-  }();
+    if (!have_reference) continue;
+    profile_scenes.push_back(card.scene);
+    card_of[card.scene] = &card;
+  }
   std::map<std::pair<std::string, std::string>, scheme::RunResult> profile_runs;
   std::mutex profile_mutex;
 
@@ -433,7 +435,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     for (const char* solver : {"mhllcep", "hllce"})
       jobs.emplace_back([&, scene, solver] {
         const auto sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string(),
-                                                      {std::string("scheme.riemann=") + solver}, 400});
+                                                      variant_sets(solver, "variant"), 400});
         scheme::RunResult r = scheme::run(sc);
         std::lock_guard<std::mutex> lock(profile_mutex);
         profile_runs.emplace(std::make_pair(scene, std::string(solver)), std::move(r));
@@ -584,11 +586,13 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       const scheme::Scene sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string()});
       const double length = sc.layers.back().x1 - sc.layers.front().x0;
       double zoom_center = 0.0;
-      if (scene == "wilkins") {
-        const Profile ref = profile_of(io::read_json_file(wilkins_ref), wilkins_ref);
-        plot["reference"] = profile_json(ref, "reference N = 8000");
-        const scheme::Scene s400 = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / "wilkins.json").string(), {}, 400});
-        zoom_center = rm.node_x[s400.layers.front().cells];  // the flyer / target interface
+      const CardReference& reference = card_of.at(scene)->ladder(card_of.at(scene)->report->ladder).reference;
+      if (reference.kind == ReferenceKind::file) {
+        const std::string ref_file = (fs::path(spec.golden_dir) / scene / (reference.golden + ".json")).string();
+        const Profile ref = profile_of(io::read_json_file(ref_file), ref_file);
+        plot["reference"] = profile_json(ref, std::string(find_variant(reference.golden, "variant").label));
+        const scheme::Scene s400 = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string(), {}, 400});
+        zoom_center = rm.node_x[s400.layers.front().cells];  // the first interface (Wilkins: flyer / target)
       } else {
         const ExactReference ex = exact_reference(sc);
         Profile fine;
@@ -604,21 +608,40 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       write(data / ("profiles-" + scene + ".json"), plot.dump());
       md << "\n![" << scene << "](profiles-" << scene << ".png)\n\n";
     }
-    // Observed orders at the fronts: the required band (WENO3 >= 0.8, first order >= 0.4), fitted.
-    md << "## Observed orders (fitted L1, N = 100 ... 800)\n\nLeast-squares slope of log L1 against log h over"
-          " the four levels, per field; the acceptance band is 0.8 for WENO3 and 0.4 for first order. The paper's"
+    // Observed orders at the fronts against the acceptance band of each scene's card (orders.acceptance).
+    const SceneCard* band_card = nullptr;
+    for (const auto& scene : profile_scenes)
+      if (!band_card && card_of.at(scene)->acceptance) band_card = card_of.at(scene);
+    std::string band_range = "—", band_levels = "", band_text = "stated by no card";
+    if (band_card) {
+      const Ladder& l = band_card->ladder(band_card->acceptance->ladder);
+      const char* words[] = {"", "one", "two", "three", "four", "five", "six", "seven", "eight"};
+      band_range = "N = " + std::to_string(l.cells.front()) + " ... " + std::to_string(l.cells.back());
+      band_levels = l.cells.size() < std::size(words) ? std::string(words[l.cells.size()]) : std::to_string(l.cells.size());
+      band_text.clear();
+      auto mins = band_card->acceptance->min_order;  // the highest order first: "0.8 for weno3 and 0.4 for first-order"
+      std::stable_sort(mins.begin(), mins.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+      for (std::size_t i = 0; i < mins.size(); ++i)
+        band_text += (i == 0 ? "" : i + 1 == mins.size() ? " and " : ", ") + fix(mins[i].second, 1) + " for " +
+                     std::string(name_of(mins[i].first));
+    }
+    md << "## Observed orders (fitted L1, " << band_range << ")\n\nLeast-squares slope of log L1 against log h over"
+          " the " << band_levels << " levels, per field; the acceptance band (the scene cards' `orders.acceptance`) is "
+       << band_text << ". The paper's"
           " weights (`liu`, absolute eps = 1e-6) leave the weak elastic fronts, whose characteristic amplitudes are"
           " ~1e-3, nearly unlimited; `z4` (reconstruction.hpp) limits them at any amplitude and keeps Table 5.1."
           " impact-plastic's coarse levels are pre-asymptotic (copper's precursor and plastic shock are 3 cells"
-          " apart at N = 100); verification/suites/scheme/convergence_test.cpp holds it over N = 200 ... 1600 as well."
+          " apart at N = 100); its card's order bands (checked by verification/suites/scheme/convergence_test.cpp) hold"
+          " it over N = 200 ... 1600 as well."
           " HLLCE does not converge on the plastic Cu/Al impacts at all: its σ* jumps at the contact (the defect"
           " MHLLCEP removes; the σ jumps above).\n\n"
           "| scene | configuration | ρ | u | p | s_xx | band |\n|---|---|---:|---:|---:|---:|---|\n";
     for (const auto& s : studies) {
-      if (s.scene == "wilkins") continue;
+      const auto& acceptance = card_of.at(s.scene)->acceptance;
+      if (!acceptance) continue;  // no acceptance band on the card (Wilkins against its reference golden)
       const auto& r = s.result;
-      const bool first = s.config.find("first-order") != std::string::npos;
-      const double band = first ? 0.4 : 0.8;
+      const std::optional<double> required = acceptance->for_reconstruction(
+          parse_choice<Reconstruction>(r.options.at("reconstruction").get<std::string>(), "options.reconstruction"));
       double worst = INFINITY;
       md << "| " << s.scene << " | " << s.config;
       for (Field f : {Field::rho, Field::u, Field::p, Field::s_xx}) {
@@ -628,17 +651,26 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         worst = std::fmin(worst, o);
         md << " | " << fix(o);
       }
-      md << " | " << (worst >= band ? "met" : "below " + fix(band, 1)) << " |\n";
+      md << " | " << (!required ? std::string("—") : worst >= *required ? "met" : "below " + fix(*required, 1)) << " |\n";
     }
     md << "\n";
-    const auto find = [&](const std::string& scene, const std::string& config) -> const StudyResult& {
+    const auto find = [&](const std::string& scene, const std::string& variant) -> const StudyResult& {
       for (const auto& s : studies)
-        if (s.scene == scene && s.config == config) return s.result;
-      throw std::logic_error("no study " + scene + " " + config);
+        if (s.scene == scene && s.variant == variant) return s.result;
+      throw std::logic_error("no study " + scene + " " + variant);
     };
-    const auto& pm = find("piston", "mhllcep weno3");
-    headline.push_back("piston N = 400 (MHLLCEP, WENO3) vs exact: L1(u) " + sci(field_l1(pm, Field::u, 2)) +
-                       " m²/s, L1(p) " + sci(field_l1(pm, Field::p, 2)) + " Pa·m (the authors' code: 0.138 and 4.69e6).");
+    // The headline: the piston against the authors' code (the piston card's bound of that name).
+    if (card_of.count("piston")) {
+      const auto& pm = find("piston", "mhllcep");
+      std::string authors;
+      for (const auto& b : card_of.at("piston")->exact_bounds)
+        if (b.name == "beats-the-authors-code" && b.l1.size() == 2)
+          authors = " (the authors' code: " + num(b.l1[0].value, 6) + " and " + num(b.l1[1].value, 6) + ")";
+      const std::size_t at400 = static_cast<std::size_t>(std::find(pm.cells.begin(), pm.cells.end(), 400) - pm.cells.begin());
+      if (at400 < pm.cells.size())
+        headline.push_back("piston N = 400 (MHLLCEP, WENO3) vs exact: L1(u) " + sci(field_l1(pm, Field::u, at400)) +
+                           " m²/s, L1(p) " + sci(field_l1(pm, Field::p, at400)) + " Pa·m" + authors + ".");
+    }
     write(out / "mhllcep-vs-hllce.md", md.str());
 
     // ---- work-precision.md ----
@@ -649,7 +681,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           " runs; everything else in this file is reproducible.\n\n";
     io::OrderedJson wpd{{"kind", "work-precision"}, {"title", "L1 error against CPU time"}, {"points", io::OrderedJson::array()},
                         {"error_label", "L1 error (u: m²/s; accuracy: ρ, paper normalisation)"}};
-    const std::vector<std::string> wp_scenes{"piston", "impact-plastic", "wilkins"};
+    std::vector<std::string> wp_scenes;  // the cards with the work-precision section, in rank
+    for (const auto& c : report_cards)
+      if (c.report->covers("work-precision")) wp_scenes.push_back(c.scene);
     for (const auto& scene : wp_scenes) {
       bool any = false;
       for (const auto& s : studies) any = any || s.scene == scene;
@@ -659,7 +693,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       for (const auto& s : studies) {
         if (s.scene != scene) continue;
         const auto& r = s.result;
-        if (s.config == "mhllcep weno3") target = field_l1(r, Field::u, 2);
+        if (s.variant == "mhllcep") target = field_l1(r, Field::u, 2);
         for (std::size_t k = 0; k < r.cells.size(); ++k) {
           wp << "| " << (k == 0 ? s.config : "") << " | " << r.cells[k] << " | " << sci(field_l1(r, Field::u, k)) << " | "
              << sci(r.wall_s[k]) << " | " << fix(r.ns_per_cell_step[k], 0) << " |\n";
@@ -684,7 +718,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
             break;
           }
         }
-        wp << "| " << s.config << " | " << (std::isfinite(t_need) ? sci(t_need) : "not reached by N = 800") << " |\n";
+        wp << "| " << s.config << " | " << (std::isfinite(t_need) ? sci(t_need) : "not reached by N = " + std::to_string(r.cells.back())) << " |\n";
         if (std::isfinite(t_need) && t_need < best_t) {
           best_t = t_need;
           best = s.config;
