@@ -11,46 +11,65 @@ ep1d_add_gtest(ep1d_harness_tests
 # characteristic-variable scheme runs too and is held to its measured orders.
 set(EP1D_STUDIES_DIR ${CMAKE_BINARY_DIR}/studies)
 file(MAKE_DIRECTORY ${EP1D_STUDIES_DIR})
-set(EP1D_LADDER 50,100,200,400,800)
-function(ep1d_accuracy_ladder_on name cells reference_cells labels timeout)
+# The ladders (cells and fine-mesh reference) are the accuracy card's `ladders`
+# (verification/scenes/cards/accuracy.json): ep1d_accuracy_ladder(NAME LADDER ...) runs the card's
+# ladder LADDER.
+set(EP1D_ACCURACY_CARD ${EP1D_SCENES_DIR}/cards/accuracy.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${EP1D_ACCURACY_CARD})
+file(READ ${EP1D_ACCURACY_CARD} EP1D_ACCURACY_CARD_JSON)
+function(ep1d_accuracy_ladder name ladder labels timeout)
+  string(JSON count ERROR_VARIABLE missing LENGTH "${EP1D_ACCURACY_CARD_JSON}" ladders ${ladder} cells)
+  if(missing)
+    message(FATAL_ERROR "${EP1D_ACCURACY_CARD}: no ladder \"${ladder}\" with cells (ladders.${ladder}.cells): ${missing}")
+  endif()
+  string(JSON kind GET "${EP1D_ACCURACY_CARD_JSON}" ladders ${ladder} reference kind)
+  if(NOT kind STREQUAL "fine-mesh")
+    message(FATAL_ERROR "${EP1D_ACCURACY_CARD}: ladders.${ladder}.reference.kind is \"${kind}\"; the ladder fixtures need \"fine-mesh\"")
+  endif()
+  string(JSON reference_cells GET "${EP1D_ACCURACY_CARD_JSON}" ladders ${ladder} reference cells)
+  set(cells "")
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON n GET "${EP1D_ACCURACY_CARD_JSON}" ladders ${ladder} cells ${i})
+    list(APPEND cells ${n})
+  endforeach()
+  list(JOIN cells "," cells)
   ep1d_add_cli_test(convergence.accuracy.${name}
     COMMAND converge verification/scenes/accuracy.json --cells ${cells} --reference-cells ${reference_cells}
             ${ARGN} --out ${EP1D_STUDIES_DIR}/accuracy-${name}.json
     LABELS ${labels} TIMEOUT ${timeout})
   set_tests_properties(convergence.accuracy.${name} PROPERTIES FIXTURES_SETUP accuracy_${name})
 endfunction()
-function(ep1d_accuracy_ladder name reference_cells labels timeout)
-  ep1d_accuracy_ladder_on(${name} ${EP1D_LADDER} ${reference_cells} "${labels}" ${timeout} ${ARGN})
-endfunction()
-ep1d_accuracy_ladder(primitive-2000 2000 "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
-ep1d_accuracy_ladder(characteristic-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
-ep1d_accuracy_ladder(primitive-8000 8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
+ep1d_accuracy_ladder(primitive-2000 table "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
+ep1d_accuracy_ladder(characteristic-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
+ep1d_accuracy_ladder(primitive-8000 table-8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
 # The four-point weights (the variant that meets the shock scenes' order band) on the
 # paper's characteristic variables.
-ep1d_accuracy_ladder(characteristic-z4-2000 2000 "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4)
+ep1d_accuracy_ladder(characteristic-z4-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4)
 # The scale-invariant weights (a candidate for the shock scenes), recorded against the table.
-ep1d_accuracy_ladder(characteristic-liu-relative-2000 2000 "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
+ep1d_accuracy_ladder(characteristic-liu-relative-2000 table "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
 # Every named choice at its design order on the smooth scene (MHLLCEP, characteristic variables and
-# the defaults unless named): ladders N = 50 ... 800 against N = 3200 (an integer ratio, 4 from the
-# finest level: at third order the reference's own error is 1/64 of the finest level's). Slow tier
-# (about 30 s each here, minutes under the sanitizers of the checked preset).
-ep1d_accuracy_ladder(smooth-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4)
-ep1d_accuracy_ladder(smooth-liu-3200 3200 "convergence;slow" 600 --set scheme.weights=liu)
-ep1d_accuracy_ladder(smooth-js-3200 3200 "convergence;slow" 600 --set scheme.weights=js)
-ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
-ep1d_accuracy_ladder(smooth-z4-primitive-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
-ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos)
-ep1d_accuracy_ladder(smooth-z4-uniform-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
-ep1d_accuracy_ladder(smooth-z4-rate-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
-ep1d_accuracy_ladder(smooth-default-3200 3200 "convergence;slow" 600)
-ep1d_accuracy_ladder(smooth-z-3200 3200 "convergence;slow" 600 --set scheme.weights=z)
-ep1d_accuracy_ladder(smooth-hllce-z4-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
-ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 3200 "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
-ep1d_accuracy_ladder(smooth-first-order-3200 3200 "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
-# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: a
-# shorter ladder, N = 50, 100, 200 against N = 800 (the same ratio 4; about 3.5 min each).
-ep1d_accuracy_ladder_on(smooth-z4-exact-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact)
-ep1d_accuracy_ladder_on(smooth-z4-exact-shock-800 50,100,200 800 "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock)
+# the defaults unless named): the card's ladder "smooth", N = 50 ... 800 against N = 3200 (an integer
+# ratio, 4 from the finest level: at third order the reference's own error is 1/64 of the finest
+# level's). Slow tier (about 30 s each here, minutes under the sanitizers of the checked preset).
+ep1d_accuracy_ladder(smooth-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4)
+ep1d_accuracy_ladder(smooth-liu-3200 smooth "convergence;slow" 600 --set scheme.weights=liu)
+ep1d_accuracy_ladder(smooth-js-3200 smooth "convergence;slow" 600 --set scheme.weights=js)
+ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
+ep1d_accuracy_ladder(smooth-z4-primitive-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
+ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos)
+ep1d_accuracy_ladder(smooth-z4-uniform-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
+ep1d_accuracy_ladder(smooth-z4-rate-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
+ep1d_accuracy_ladder(smooth-default-3200 smooth "convergence;slow" 600)
+ep1d_accuracy_ladder(smooth-z-3200 smooth "convergence;slow" 600 --set scheme.weights=z)
+ep1d_accuracy_ladder(smooth-hllce-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
+ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
+ep1d_accuracy_ladder(smooth-first-order-3200 smooth "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
+# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: the
+# card's shorter ladder "smooth-exact-solver", N = 50, 100, 200 against N = 800 (the same ratio 4;
+# about 3.5 min each).
+ep1d_accuracy_ladder(smooth-z4-exact-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact)
+ep1d_accuracy_ladder(smooth-z4-exact-shock-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock)
 set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 accuracy_smooth-z4-plastic-aware-3200
     accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-800 accuracy_smooth-z4-exact-shock-800
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
