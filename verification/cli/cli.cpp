@@ -9,14 +9,7 @@ namespace ep1d::cli {
 namespace {
 
 /// "\"check\", \"approve\" or \"list\"".
-std::string subcommand_list(const Command& c) {
-  std::string out;
-  for (std::size_t i = 0; i < c.forms.size(); ++i) {
-    if (i) out += i + 1 == c.forms.size() ? " or " : ", ";
-    out += "\"" + std::string(c.forms[i].name) + "\"";
-  }
-  return out;
-}
+std::string subcommand_list(const Command& c) { return name_list(c.forms, &UsageForm::name); }
 
 }  // namespace
 
@@ -172,9 +165,8 @@ const Command* find_command(std::string_view name) {
 }
 
 std::string unknown_command(std::string_view name) {
-  std::string known;
-  for (const Command* c : commands()) known += (known.empty() ? "\"" : ", \"") + std::string(c->name) + "\"";
-  return "unknown command \"" + std::string(name) + "\"; expected one of " + known +
+  return "unknown command \"" + std::string(name) + "\"; expected " +
+         name_list(commands(), [](const Command* c) { return c->name; }) +
          did_you_mean(name, commands(), [](const Command* c) { return c->name; });
 }
 

@@ -89,9 +89,8 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
   const std::string tier_name = args.value("tier").value_or("full");
   const auto is_named = [&](const harness::FamilyTier& t) { return t.name == tier_name; };
   if (std::none_of(spec.tiers.begin(), spec.tiers.end(), is_named)) {
-    std::string known;
-    for (const auto& t : spec.tiers) known += (known.empty() ? "\"" : ", \"") + t.name + "\"";
-    throw InputError("--tier", "family \"" + spec.name + "\" has no tier \"" + tier_name + "\"; expected " + known +
+    throw InputError("--tier", "family \"" + spec.name + "\" has no tier \"" + tier_name + "\"; expected " +
+                                   name_list(spec.tiers, &harness::FamilyTier::name) +
                                    did_you_mean(tier_name, spec.tiers, &harness::FamilyTier::name));
   }
   const harness::FamilyTier& tier = spec.tier(tier_name);

@@ -39,9 +39,7 @@ Eos parse_eos(const Json& j, const std::string& path) {
     r.finish();
     return eos;
   }
-  std::string known;
-  for (const auto& p : kEosParsers) known += (known.empty() ? "\"" : ", \"") + std::string(p.type) + "\"";
-  throw InputError(r.path("type"), "unknown EOS type \"" + type + "\"; expected " + known +
+  throw InputError(r.path("type"), "unknown EOS type \"" + type + "\"; expected " + name_list(kEosParsers, &EosParser::type) +
                                        did_you_mean(type, kEosParsers, &EosParser::type));
 }
 

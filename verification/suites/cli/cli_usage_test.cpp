@@ -128,10 +128,10 @@ TEST(CliSuggestions, UnknownOptions) {
 
 TEST(CliSuggestions, UnknownCommandsAndSubcommands) {
   expect_bad({
-      {{"rn", "piston.json"}, "ep1d: unknown command \"rn\"; expected one of \"riemann\", \"run\""},
+      {{"rn", "piston.json"}, "ep1d: unknown command \"rn\"; expected \"riemann\", \"run\""},
       {{"rn", "piston.json"}, "; did you mean \"run\"?\n"},
       {{"converg"}, "did you mean \"converge\"?"},
-      {{"help", "goldne"}, "ep1d help: error: unknown command \"goldne\"; expected one of "},
+      {{"help", "goldne"}, "ep1d help: error: unknown command \"goldne\"; expected \"riemann\", "},
       {{"help", "goldne"}, "; did you mean \"golden\"?\n"},
       {{"golden", "chekc"},
        "ep1d golden: error: unknown golden subcommand \"chekc\"; expected \"check\", \"approve\" or \"list\"; "
@@ -166,7 +166,7 @@ TEST(CliSuggestions, UnknownValues) {
   });
   ASSERT_TRUE(std::filesystem::exists(family)) << family;
   expect_bad({{{"family", "check", family, "--tier", "fsat"},
-               "--tier: family \"impacts\" has no tier \"fsat\"; expected \"full\", \"fast\"; did you mean \"fast\"?"}});
+               "--tier: family \"impacts\" has no tier \"fsat\"; expected \"full\" or \"fast\"; did you mean \"fast\"?"}});
 }
 
 TEST(CliArgs, TheTableDecidesWhatAFormTakes) {

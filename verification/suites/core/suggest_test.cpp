@@ -111,7 +111,7 @@ TEST(Suggestions, BuiltInMaterial) {
 TEST(Suggestions, EosType) {
   const std::string m = test::input_error_message(
       [] { (void)io::parse_eos(io::Json::parse(R"({"type": "ideal_gas", "gamma": 1.4})"), "materials.air.eos"); });
-  EXPECT_EQ(m, "materials.air.eos.type: unknown EOS type \"ideal_gas\"; expected \"mie-gruneisen\", \"ideal-gas\", "
+  EXPECT_EQ(m, "materials.air.eos.type: unknown EOS type \"ideal_gas\"; expected \"mie-gruneisen\", \"ideal-gas\" or "
                "\"stiffened-gas\"; did you mean \"ideal-gas\"?");
 }
 

@@ -25,7 +25,7 @@ TEST(ModelJson, MaterialErrorsNameTheField) {
   EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.0}})"), "materials.x"); }),
             "materials.x.eos.gamma: expected a finite number > 1, got 1");
   EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "van-der-waals"}})"), "m"); }),
-            "m.eos.type: unknown EOS type \"van-der-waals\"; expected \"mie-gruneisen\", \"ideal-gas\", \"stiffened-gas\"");
+            "m.eos.type: unknown EOS type \"van-der-waals\"; expected \"mie-gruneisen\", \"ideal-gas\" or \"stiffened-gas\"");
   EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4, "cv": 1}})"), "m"); }).rfind("m.eos.cv: unknown key", 0), 0u);
   EXPECT_EQ(test::input_error_message([] { (void)parse_material(Json::parse(R"({"eos": {"type": "ideal-gas", "gamma": 1.4}, "shear_modulus": -1})"), "m"); }),
             "m.shear_modulus: expected a finite number >= 0, got -1");

@@ -39,15 +39,7 @@ template <NamedChoice E>
 /// "a", "b" or "c": for error messages.
 template <NamedChoice E>
 [[nodiscard]] std::string choice_list() {
-  std::string out;
-  const auto table = choices(E{});
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (i) out += (i + 1 == table.size()) ? " or " : ", ";
-    out += '"';
-    out += table[i].name;
-    out += '"';
-  }
-  return out;
+  return name_list(choices(E{}), &Choice<E>::name);
 }
 
 /// Looks a name up in E's table; an unknown name is an InputError at `path` listing the choices
