@@ -153,7 +153,7 @@ TEST(CliSuggestions, UnknownValues) {
                                            EP1D_SCENES_DIR, "--variants", "mhllcep-first-ordre", "piston"};
   expect_bad({
       {{"riemann", "--solver", "hllc", "--left", kState, "--right", kState},
-       "--solver: unknown riemann solver \"hllc\"; expected \"mhllcep\", \"hllce\" or \"exact\"; did you mean \"hllce\"?"},
+       "--solver: unknown riemann solver \"hllc\"; expected \"mhllcep\", \"hllce\", \"exact\", \"hll\" or \"rusanov\"; did you mean \"hllce\"?"},
       {{"riemann", "--solver", "mhllcep", "--left", aluminum, "--right", kState}, "left.material: unknown material \"aluminum\""},
       {{"riemann", "--solver", "mhllcep", "--left", aluminum, "--right", kState}, "; did you mean \"aluminium\"?"},
       {{"run", piston, "--set", "scheme.wieghts=liu"}, "scheme.wieghts: unknown key (known here: "},

@@ -89,13 +89,13 @@ TEST(DidYouMean, SaysItTheSameWayEverywhere) {
 
 TEST(Suggestions, RegistryChoice) {
   const std::string m = test::input_error_message([] { (void)parse_choice<RiemannSolverKind>("hllc", "scheme.riemann"); });
-  EXPECT_EQ(m, "scheme.riemann: unknown riemann solver \"hllc\"; expected \"mhllcep\", \"hllce\" or \"exact\"; "
+  EXPECT_EQ(m, "scheme.riemann: unknown riemann solver \"hllc\"; expected \"mhllcep\", \"hllce\", \"exact\", \"hll\" or \"rusanov\"; "
                "did you mean \"hllce\"?");
   EXPECT_TRUE(ends_with(test::input_error_message([] { (void)parse_choice<WaveSpeeds>("plastic_aware", "--wave-speeds"); }),
                         "; did you mean \"plastic-aware\"?"));
   // Far from every choice: the list alone.
   EXPECT_EQ(test::input_error_message([] { (void)parse_choice<RiemannSolverKind>("roe", "--solver"); }),
-            "--solver: unknown riemann solver \"roe\"; expected \"mhllcep\", \"hllce\" or \"exact\"");
+            "--solver: unknown riemann solver \"roe\"; expected \"mhllcep\", \"hllce\", \"exact\", \"hll\" or \"rusanov\"");
 }
 
 TEST(Suggestions, BuiltInMaterial) {

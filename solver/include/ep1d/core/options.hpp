@@ -25,11 +25,13 @@
 namespace ep1d {
 
 // ---- Riemann solver ---------------------------------------------------------------------------
-enum class RiemannSolverKind { mhllcep, hllce, exact };
-inline constexpr std::array<Choice<RiemannSolverKind>, 3> kRiemannSolvers{{
+enum class RiemannSolverKind { mhllcep, hllce, exact, hll, rusanov };
+inline constexpr std::array<Choice<RiemannSolverKind>, 5> kRiemannSolvers{{
     {"mhllcep", RiemannSolverKind::mhllcep, "Liu-Cheng-Li 2019 multi-material HLLC with elastic and plastic waves (sigma* continuous)"},
     {"hllce", RiemannSolverKind::hllce, "Cheng 2016 HLLC with elastic waves (p* continuous; sigma* may jump)"},
     {"exact", RiemannSolverKind::exact, "exact elastic-plastic Riemann solver (the harness's oracle)"},
+    {"hll", RiemannSolverKind::hll, "baseline: HLL, two waves at the strategy's speeds (MODEL.md 3.5): NO contact wave, NO plastic wave; u*, sigma* are MHLLCEP's predictor, so they differ from it only where it finds a plastic wave, and are exact on shock-only problems only with exact-shock speeds and one shock per side; its star state is the fan average (a mixture at an interface), not a jump solution of either side"},
+    {"rusanov", RiemannSolverKind::rusanov, "baseline: Rusanov / local Lax-Friedrichs, HLL with the strategy's speeds widened to one speed S about the mean velocity (S = max |u - u_mean| + c; MODEL.md 3.6): NO contact wave, NO plastic wave, neither side's own wave speed, so not exact on shock-only problems even with exact-shock speeds (unless the problem is symmetric); the most diffusive; star state as hll's"},
 }};
 constexpr std::span<const Choice<RiemannSolverKind>> choices(RiemannSolverKind) noexcept { return kRiemannSolvers; }
 constexpr std::string_view choice_kind(RiemannSolverKind) noexcept { return "riemann solver"; }
