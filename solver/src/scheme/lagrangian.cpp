@@ -18,6 +18,7 @@
 #include "ep1d/core/error.hpp"
 #include "ep1d/riemann/solvers.hpp"
 #include "ep1d/scheme/reconstruction.hpp"
+#include "nodes.hpp"
 
 namespace ep1d::scheme {
 namespace {
@@ -160,9 +161,7 @@ struct LagrangianScheme::Impl {
   /// The boundary ghost of the end cell `i`: wall and piston mirror it (u' = 2 u_b - u), free and
   /// transmissive copy it (zero gradient).
   [[nodiscard]] static State boundary_ghost(const LagrangianScheme& S, const Boundary& b, std::size_t i) noexcept {
-    State g = cell(S, i);
-    if (b.kind == BoundaryKind::wall || b.kind == BoundaryKind::piston) g.u = 2.0 * b.u - g.u;
-    return g;
+    return op::boundary_ghost(b, cell(S, i));
   }
 
   /// The stencil's stand-in for cell begin-1 (left) or end (right) of a segment (layer 1), and for
@@ -413,122 +412,6 @@ struct LagrangianScheme::Impl {
       }
     }
   }
-  // ---- Step 3: the Riemann problems at the nodes -------------------------------------------------
-  template <class Solver, class Speeds, LinearEos EL, LinearEos ER>
-  EP1D_INLINE static void solve_node(LagrangianScheme& S, const Solver& solver, Speeds ws, const Medium<EL>& ml,
-                                     const Medium<ER>& mr, std::size_t f) {
-    // Only u* and sigma* are read: the solver is inlined, so its diagnostic star states are not computed.
-    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, ws);
-    if (!finite_fluxes(r)) [[unlikely]]
-      return retry_node_first_order(S, solver, ws, ml, mr, f);
-    S.u_star_[f] = r.u_star;
-    S.sigma_left_[f] = r.sigma_star;
-    S.sigma_right_[f] = r.sigma_star_right;
-  }
-
-  [[nodiscard]] static bool finite_fluxes(const RiemannResult& r) noexcept {
-    const double z = 0.0 * r.u_star + 0.0 * r.sigma_star + 0.0 * r.sigma_star_right;  // NaN iff one is not finite
-    return z == z;
-  }
-
-  /// A node whose reconstructed face states admit no finite Riemann solution (e.g. c^2 <= 0 at a
-  /// face of a near-vacuum gas: Toro's test 2 with characteristic WENO3) is solved again from the
-  /// two cell averages (first order at that node, this stage). When even those fail, the run stops
-  /// with the node and both states (PhysicsError; the run loop adds the step and time).
-  template <class Solver, class Speeds, LinearEos EL, LinearEos ER>
-  [[gnu::noinline, gnu::cold]] static void retry_node_first_order(LagrangianScheme& S, const Solver& solver, Speeds ws,
-                                                                  const Medium<EL>& ml, const Medium<ER>& mr,
-                                                                  std::size_t f) {
-    const std::size_t n = S.mesh_.cells();
-    const std::size_t il = f == 0 ? n - 1 : f - 1, ir = f == n ? 0 : f;  // f = 0 or n only when periodic
-    S.face_left_[f] = cell(S, il);
-    S.face_right_[f] = cell(S, ir);
-    const RiemannResult r = solver(S.face_left_[f], S.face_right_[f], ml, mr, ws);
-    if (!finite_fluxes(r)) throw_node_failure(S, f, S.face_left_[f], S.face_right_[f], ml, mr);
-    S.u_star_[f] = r.u_star;
-    S.sigma_left_[f] = r.sigma_star;
-    S.sigma_right_[f] = r.sigma_star_right;
-  }
-
-  template <LinearEos EL, LinearEos ER>
-  [[noreturn, gnu::noinline, gnu::cold]] static void throw_node_failure(const LagrangianScheme& S, std::size_t f,
-                                                                          const State& l, const State& r,
-                                                                          const Medium<EL>& ml, const Medium<ER>& mr) {
-    const auto describe = [](const State& w, double c2) {
-      return "rho = " + format_number(w.rho) + ", u = " + format_number(w.u) + ", p = " + format_number(w.p) + ", s_xx = " + format_number(w.s) +
-             ", c^2 = " + format_number(c2);
-    };
-    const std::size_t n = S.mesh_.cells();
-    const std::size_t il = f == 0 ? n - 1 : f - 1, ir = f == n ? 0 : f;
-    const std::size_t cl = f == 0 && !S.periodic_ ? ir : il, cr = f == n && !S.periodic_ ? il : ir;
-    throw PhysicsError("blow-up at node " + std::to_string(f) + " between cells " + std::to_string(cl) + " and " +
-                       std::to_string(cr) + " (" + S.materials_[S.mesh_.material[cl]].name + " | " +
-                       S.materials_[S.mesh_.material[cr]].name + ", x = " + format_number(S.mesh_.x[f]) +
-                       "): no finite Riemann solution, even from the cell averages: left " +
-                       describe(l, elastic_sound_speed2(ml, l)) + "; right " + describe(r, elastic_sound_speed2(mr, r)));
-  }
-
-  /// The faces inside one segment (one material): the hot loop, statically typed end to end.
-  template <class Solver, class Speeds, LinearEos E>
-  [[gnu::noinline]] EP1D_FLATTEN static void solve_segment_faces(LagrangianScheme& S, const Solver& solver, Speeds ws,
-                                                   const Medium<E>& m, const Segment& seg) {
-    for (std::size_t f = seg.begin + 1; f < seg.end; ++f) solve_node(S, solver, ws, m, m, f);
-  }
-
-  /// A boundary node (not periodic). `left`: node 0 (the cell is to its right), else node N.
-  template <class Solver, class Speeds, LinearEos E>
-  static void boundary_node(LagrangianScheme& S, const Solver& solver, Speeds speeds, const Medium<E>& m,
-                            bool left) {
-    const std::size_t n = S.mesh_.cells();
-    const std::size_t f = left ? 0 : n;
-    const Boundary& b = left ? S.left_ : S.right_;
-    const State w = left ? S.face_right_[0] : S.face_left_[n];
-    const WaveSpeeds ws = speeds;
-    double u_star = 0.0, sigma = 0.0;
-    switch (b.kind) {
-      case BoundaryKind::piston:
-      case BoundaryKind::wall: {
-        // The node velocity is imposed; sigma* from the Riemann problem against the mirror state.
-        State g = w;
-        g.u = 2.0 * b.u - w.u;
-        const RiemannResult r = left ? solver(g, w, m, m, speeds) : solver(w, g, m, m, speeds);
-        u_star = b.u;
-        sigma = left ? r.sigma_star_right : r.sigma_star;
-        break;
-      }
-      case BoundaryKind::free: {
-        // sigma* = 0; u* from the one-sided problem (mirrored for a right surface).
-        if (left) {
-          u_star = free_surface_velocity(m, w, ws);
-        } else {
-          State wm = w;
-          wm.u = -w.u;
-          u_star = -free_surface_velocity(m, wm, ws);
-        }
-        sigma = 0.0;
-        break;
-      }
-      case BoundaryKind::transmissive: {
-        const RiemannResult r = solver(w, w, m, m, speeds);
-        u_star = r.u_star;
-        sigma = left ? r.sigma_star_right : r.sigma_star;
-        break;
-      }
-      case BoundaryKind::periodic: break;  // handled by periodic_node
-    }
-    if (!std::isfinite(u_star) || !std::isfinite(sigma)) [[unlikely]] {
-      // As retry_node_first_order: once more from the cell average, then stop with the diagnostic.
-      State& face = left ? S.face_right_[0] : S.face_left_[n];
-      const State c = cell(S, left ? 0 : n - 1);
-      if (face == c) throw_node_failure(S, f, c, c, m, m);
-      face = c;
-      return boundary_node(S, solver, speeds, m, left);
-    }
-    S.u_star_[f] = u_star;
-    S.sigma_left_[f] = sigma;
-    S.sigma_right_[f] = sigma;
-  }
-
   /// The operator's sweeps. Each sweep is a template over only what it depends on (the primitives
   /// over the EOS; the reconstruction over EOS and reconstruction; the nodes over solver and wave
   /// speeds), so the solver x speeds x reconstruction product is instantiated only in this thin
@@ -551,38 +434,17 @@ struct LagrangianScheme::Impl {
     solve_nodes(S, solver, ws);
   }
 
-  /// Step 3: every node's Riemann problem.
+  /// The cells as Steps 1b-3 read them.
+  [[nodiscard]] static op::Cells cells(const LagrangianScheme& S) noexcept {
+    return {S.rho_, S.u_, S.p_, S.rho_energy_, S.mesh_.s, S.mesh_.x, S.mesh_.mass, S.mesh_.material};
+  }
+
+  /// Step 3: every node's Riemann problem (nodes.hpp).
   template <class Solver, class Speeds>
-  [[gnu::noinline]] static void solve_nodes(LagrangianScheme& S, const Solver& solver, Speeds ws) {
-    Mesh& mesh = S.mesh_;
-    const std::size_t n = mesh.cells();
-    const auto& segs = mesh.segments;
-    // Step 3a: faces inside a segment (one material).
-    for (const Segment& seg : segs)
-      with_medium(S.materials_[seg.material], [&](const auto& m) { solve_segment_faces(S, solver, ws, m, seg); });
-    // Step 3b: interfaces (4.1.3): the Riemann solver with the two materials.
-    for (std::size_t k = 0; k + 1 < segs.size(); ++k)
-      with_media(S.materials_[segs[k].material], S.materials_[segs[k + 1].material],
-                 [&](const auto& ml, const auto& mr) { solve_node(S, solver, ws, ml, mr, segs[k].end); });
-    // Step 3c: the boundaries.
-    if (S.periodic_) {
-      with_media(S.materials_[mesh.material[n - 1]], S.materials_[mesh.material[0]],
-                 [&](const auto& ml, const auto& mr) {
-                   RiemannResult r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
-                   if (!finite_fluxes(r)) [[unlikely]] {
-                     S.face_left_[n] = cell(S, n - 1);
-                     S.face_right_[0] = cell(S, 0);
-                     r = solver(S.face_left_[n], S.face_right_[0], ml, mr, ws);
-                     if (!finite_fluxes(r)) throw_node_failure(S, 0, S.face_left_[n], S.face_right_[0], ml, mr);
-                   }
-                   S.u_star_[0] = S.u_star_[n] = r.u_star;
-                   S.sigma_left_[0] = S.sigma_left_[n] = r.sigma_star;
-                   S.sigma_right_[0] = S.sigma_right_[n] = r.sigma_star_right;
-                 });
-    } else {
-      with_medium(S.materials_[mesh.material[0]], [&](const auto& m) { boundary_node(S, solver, ws, m, true); });
-      with_medium(S.materials_[mesh.material[n - 1]], [&](const auto& m) { boundary_node(S, solver, ws, m, false); });
-    }
+  static void solve_nodes(LagrangianScheme& S, const Solver& solver, Speeds ws) {
+    op::solve_nodes(solver, ws, S.mesh_.segments, S.materials_, S.left_, S.right_,
+                    op::ConstFaces{S.face_left_, S.face_right_}, cells(S),
+                    op::Nodes{S.u_star_, S.sigma_left_, S.sigma_right_});
   }
 
   // ---- Step 4: one Shu-Osher stage U = a U0 + b (U + dt L(U)) (4.19)-(4.21) ---------------------
