@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
@@ -78,13 +80,14 @@ template <class Solver, class Speeds, LinearEos E>
 
 // ---- Beyond a segment end ----------------------------------------------------------------------
 
-/// What lies beyond one end of a segment, two cells deep (layer 1 the first cell outward, layer 2
+/// What lies beyond one end of a segment, two cells deep (layer 0 the first cell outward, layer 1
 /// the second, read only by the four-point weights z4 and z-squared).
 struct SegmentEnd {
-  /// Non-null at a boundary of a non-periodic domain: the ghosts are its rule applied to own[].
-  const Boundary* boundary = nullptr;
-  /// Across a periodic wrap into the same material: the ghosts are the real cells other[].
-  bool same_material = false;
+  /// A boundary of a non-periodic domain (its rule applied to own[]), a periodic wrap into the same
+  /// material (the real cells other[]), or an interface (4.17)-(4.18) (own[] and other[]).
+  enum class Beyond { boundary, wrap_same_material, interface };
+  Beyond beyond = Beyond::interface;
+  Boundary boundary;  ///< Beyond::boundary only
   /// The end cell and the next one inward (the end cell again in a one-cell segment).
   std::size_t own[2] = {0, 0};
   /// The neighbour cell across the end's node and the next one outward if it exists and belongs to
@@ -92,7 +95,8 @@ struct SegmentEnd {
   std::size_t other[2] = {0, 0};
 };
 
-/// The end `side` of segment `seg`; `left`, `right` are the domain's boundaries.
+/// The end `side` of segment `seg` (segments are maximal runs of one material: mesh.hpp); `left`,
+/// `right` are the domain's boundaries.
 [[nodiscard]] inline SegmentEnd segment_end(std::span<const std::uint32_t> material, const Segment& seg, Side side,
                                             const Boundary& left, const Boundary& right) noexcept {
   const bool l = side == Side::left;
@@ -106,7 +110,8 @@ struct SegmentEnd {
   const bool at_boundary = l ? seg.begin == 0 : seg.end == n;
   const Boundary& b = l ? left : right;
   if (at_boundary && boundary_rule(b.kind).ghost != GhostRule::wrap) {
-    e.boundary = &b;
+    e.beyond = SegmentEnd::Beyond::boundary;
+    e.boundary = b;
     return e;
   }
   const std::size_t first = at_boundary ? (l ? n - 1 : 0) : (l ? seg.begin - 1 : seg.end);
@@ -114,7 +119,8 @@ struct SegmentEnd {
   const std::size_t next = l ? first - 1 : first + 1;
   e.other[0] = first;
   e.other[1] = room && material[next] == material[first] ? next : first;
-  e.same_material = material[first] == seg.material;  // a segment is a maximal run: only across a wrap
+  // The neighbour of a maximal run is another material except across the wrap.
+  if (material[first] == seg.material) e.beyond = SegmentEnd::Beyond::wrap_same_material;
   return e;
 }
 
@@ -134,8 +140,11 @@ template <LinearEos E>
 template <LinearEos E>
 [[nodiscard]] EP1D_INLINE State end_ghost(const Medium<E>& m, const Cells& cells, const SegmentEnd& e,
                                           std::size_t layer) noexcept {
-  if (e.boundary) return boundary_ghost(*e.boundary, cells.state(e.own[layer]));
-  if (e.same_material) return cells.state(e.other[layer]);
+  switch (e.beyond) {
+    case SegmentEnd::Beyond::boundary: return boundary_ghost(e.boundary, cells.state(e.own[layer]));
+    case SegmentEnd::Beyond::wrap_same_material: return cells.state(e.other[layer]);
+    case SegmentEnd::Beyond::interface: break;
+  }
   return interface_ghost(m, cells.state(e.own[layer]), cells.state(e.other[layer]));
 }
 
@@ -143,7 +152,7 @@ template <LinearEos E>
 /// material the real neighbour; otherwise the own end cell, which the ghost mirrors or copies
 /// (boundaries, and the p, rho of an interface ghost (4.17)-(4.18)).
 [[nodiscard]] EP1D_INLINE std::size_t ghost_extent_cell(const SegmentEnd& e) noexcept {
-  return e.same_material ? e.other[0] : e.own[0];
+  return e.beyond == SegmentEnd::Beyond::wrap_same_material ? e.other[0] : e.own[0];
 }
 
 }  // namespace ep1d::scheme::op
