@@ -217,7 +217,7 @@ EP1D_INLINE void store_faces(const Medium<E>& m, std::size_t i, const State& w, 
     return !(f.rho > 0.0) || z != z;
   };
   if (bad(minus) || bad(plus)) minus = plus = w;
-  // Step 2d: the radial return (3.40) of the face deviators, for a material with a yield surface
+  // Step 2e: the radial return (3.40) of the face deviators, for a material with a yield surface
   // only; a fluid's faces carry s = 0, a hypo-elastic solid's are left alone. The branch tests the
   // segment's medium, the same for every face of the loop (hoisted by the compiler), and keeps the
   // return in this one pass over the faces.
@@ -271,7 +271,7 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
     if constexpr (!uniform) geo = stencil_geometry<V>(st, k);
     State minus, plus;
     if constexpr (prim) {
-      // Step 2b: component-wise WENO3 in (rho, u, p, s).
+      // Step 2b-c: component-wise WENO3 in (rho, u, p, s).
       Arr4 noise = Arr4::Zero();
       if constexpr (four) {
         // the fields' natural scales (rho, c, rho c^2, rho c^2) for the noise floor

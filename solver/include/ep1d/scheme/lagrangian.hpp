@@ -17,11 +17,15 @@
 //
 // Choices the paper leaves open, made here (each documented where it is implemented):
 // - Boundary ghost cells for the reconstruction: wall and piston mirror the cell (u' = 2 u_b - u;
-//   rho, p, s equal); free and transmissive copy it.
+//   rho, p, s equal); free and transmissive copy it (one rule table for ghost and node:
+//   boundary_rule in src/scheme/boundaries.hpp).
 // - Piston and wall nodes: u* = u_b; sigma* from the Riemann problem between the face state and
-//   its mirror. Free nodes: sigma* = 0; u* from the one-sided problem solved with MHLLCEP's own
+//   its mirror. Transmissive nodes: u* and sigma* from the problem between the face state and its
+//   copy. Free nodes: sigma* = 0; u* from the one-sided problem solved with MHLLCEP's own
 //   linearisation (an elastic precursor to the yield state when the release yields, then one
 //   HLLC wave to sigma = 0): free_surface_velocity below.
+// - A node whose face states give no finite u*, sigma* is solved again from the cell averages
+//   (first order there, this stage); when those fail too the run stops (PhysicsError).
 // - A reconstructed face state with rho <= 0 or a non-finite value falls back to the cell average
 //   for that cell (first order there); a reconstructed |s| beyond 2 Y0 / 3 is returned to the yield
 //   surface (3.40) before the Riemann solver sees it.
@@ -117,7 +121,7 @@ class LagrangianScheme {
   [[nodiscard]] State cell_state(std::size_t i) const;
   [[nodiscard]] double cell_internal_energy(std::size_t i) const noexcept;
 
-  /// Work shared by the template kernels (lagrangian.cpp).
+  /// Lends the members to the sweeps as views (lagrangian.cpp; the sweeps: src/scheme/*.hpp).
   struct Impl;
 
  private:
