@@ -113,6 +113,7 @@ extern const Command kExactCommand;
 extern const Command kConvergeCommand;
 extern const Command kFamilyCommand;
 extern const Command kCompareCommand;
+extern const Command kVerifyCommand;
 extern const Command kGoldenCommand;
 extern const Command kReportCommand;
 extern const Command kBenchCommand;

@@ -1,4 +1,5 @@
 // ep1d list — every named choice, read from the registry tables (nothing is listed by hand here).
+#include <algorithm>
 #include <array>
 #include <iostream>
 
@@ -6,6 +7,7 @@
 #include "ep1d/core/eos.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/options.hpp"
+#include "ep1d/harness/riemann_checks.hpp"
 #include "ep1d/io/model_json.hpp"
 
 namespace ep1d::cli {
@@ -28,6 +30,26 @@ void print_table(std::ostream& os, std::string_view title) {
   for (const auto& c : choices(E{})) os << "  " << c.name << std::string(16 - std::min<std::size_t>(15, c.name.size()), ' ') << c.summary << "\n";
 }
 
+/// The invariants each built-in solver claims with each strategy (harness/riemann_checks.hpp), and
+/// the checks it does not satisfy: what `ep1d verify riemann --solver NAME` holds it to.
+io::OrderedJson claims_json() {
+  io::OrderedJson a = io::OrderedJson::array();
+  for (const auto& solver : choices(RiemannSolverKind{})) {
+    for (const auto& ws : choices(WaveSpeeds{})) {
+      if (solver.value == RiemannSolverKind::exact && ws.value != WaveSpeeds::paper) continue;  // no strategy
+      const auto claimed = harness::builtin_claims(solver.value, ws.value);
+      io::OrderedJson fails = io::OrderedJson::array();
+      for (const auto& c : harness::riemann_checks())
+        if (std::find(claimed.begin(), claimed.end(), c.name) == claimed.end()) fails.push_back(c.name);
+      a.push_back({{"solver", solver.name},
+                   {"wave_speeds", solver.value == RiemannSolverKind::exact ? io::OrderedJson(nullptr) : io::OrderedJson(ws.name)},
+                   {"satisfies", claimed},
+                   {"does_not_satisfy", fails}});
+    }
+  }
+  return a;
+}
+
 int run(std::span<const std::string> argv) {
   const Args args(argv, kListCommand);
   const std::array<std::string_view, 3> eos_types{MieGruneisen::type_name, IdealGas::type_name,
@@ -45,6 +67,7 @@ int run(std::span<const std::string> argv) {
     o["materials"] = io::OrderedJson::array();
     for (const auto name : builtin_material_names()) o["materials"].push_back(io::to_json(builtin_material(name)));
     o["eos_types"] = eos_types;
+    o["riemann_invariants"] = claims_json();
     std::cout << o.dump(2) << "\n";
     return kExitOk;
   }
@@ -60,6 +83,16 @@ int run(std::span<const std::string> argv) {
   for (const auto name : builtin_material_names()) std::cout << "  " << io::to_json(builtin_material(name)).dump() << "\n";
   std::cout << "EOS types:\n";
   for (const auto t : eos_types) std::cout << "  " << t << "\n";
+  std::cout << "Riemann invariants (ep1d verify riemann --solver NAME [--wave-speeds NAME]; a check not listed as\n"
+               "satisfied fails on that solver's report card):\n";
+  for (const auto& row : claims_json()) {
+    std::string who = row["solver"].get<std::string>();
+    if (!row["wave_speeds"].is_null()) who += " / " + row["wave_speeds"].get<std::string>();
+    std::cout << "  " << who << "\n    does not satisfy:";
+    for (const auto& c : row["does_not_satisfy"]) std::cout << " " << c.get<std::string>();
+    if (row["does_not_satisfy"].empty()) std::cout << " (none)";
+    std::cout << "\n";
+  }
   return kExitOk;
 }
 

@@ -8,9 +8,10 @@
 namespace ep1d::cli {
 
 std::span<const Command* const> commands() {
-  static constexpr std::array<const Command*, 11> kCommands{
-      &kRiemannCommand, &kRunCommand,    &kExactCommand,  &kConvergeCommand, &kFamilyCommand, &kCompareCommand,
-      &kGoldenCommand,  &kReportCommand, &kBenchCommand,  &kListCommand,     &kHelpCommand,
+  static constexpr std::array<const Command*, 12> kCommands{
+      &kRiemannCommand, &kRunCommand,    &kExactCommand,  &kConvergeCommand, &kFamilyCommand,
+      &kCompareCommand, &kVerifyCommand, &kGoldenCommand, &kReportCommand,   &kBenchCommand,
+      &kListCommand,    &kHelpCommand,
   };
   return kCommands;
 }
