@@ -1,6 +1,10 @@
 ep1d_add_gtest(ep1d_cli_tests
   SOURCES cli_riemann_test.cpp
   LABELS unit riemann cli)
+# ep1d verify riemann: built-in cards, the Python example through the protocol, bad input.
+ep1d_add_gtest(ep1d_cli_verify_tests
+  SOURCES cli_verify_test.cpp
+  LABELS unit riemann cli harness)
 # ep1d help and the generated usage, and the suggestions for unknown options, commands and
 # sub-commands, through the real executable.
 ep1d_add_gtest(ep1d_cli_usage_tests

@@ -4,6 +4,10 @@ ep1d_add_gtest(ep1d_harness_tests
   SOURCES convergence_test.cpp families_test.cpp golden_diff_test.cpp plateau_test.cpp reference_test.cpp
           scene_card_test.cpp
   LABELS unit convergence)
+# The Riemann check library and protocol: a test double per check, and bad external output.
+ep1d_add_gtest(ep1d_riemann_check_tests
+  SOURCES riemann_checks_test.cpp
+  LABELS unit riemann harness)
 
 # ---- Table 5.1 (paper section 5.1) --------------------------------------------------------------
 # The refinement ladders run once each, as CTest fixtures; the assertions read their JSON.

@@ -1,6 +1,7 @@
-// MHLLCEP-specific properties (riemann/mhllcep.hpp): sigma continuity at the contact (3.18), the
-// yield state behind an elastic precursor satisfies the Rankine-Hugoniot relations (3.45)-(3.47)
-// with the EOS, and its density is the elastic-path yield density (3.49).
+// MHLLCEP-specific properties (riemann/mhllcep.hpp): the yield state behind an elastic precursor
+// satisfies the Rankine-Hugoniot relations (3.45)-(3.47) with the EOS, and its density is the
+// elastic-path yield density (3.49). Sigma continuity at the contact (3.18) and the jump relations
+// across the inner waves are checks of the check library (riemann_family_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,25 +15,6 @@ namespace {
 RiemannResult mhllcep(const State& l, const State& r, const Material& ml, const Material& mr,
                       WaveSpeeds ws = WaveSpeeds::paper) {
   return solve_riemann(RiemannSolverKind::mhllcep, ws, l, r, ml, mr);
-}
-
-TEST(Mhllcep, CauchyStressIsContinuousAcrossTheContact) {
-  // sigma*_K = s*_K - p*_K evaluated from the reported star states: p*_K = s*_K - sigma* (3.93),
-  // so -p + s returns sigma* to within one rounding of max(|p*|, |s*|).
-  std::size_t multi = 0, plastic = 0;
-  for (const WaveSpeeds ws : {WaveSpeeds::paper, WaveSpeeds::plastic_aware}) {
-    for (const auto& pb : test::random_problems(2001, 600)) {
-      const RiemannResult r = mhllcep(pb.left, pb.right, *pb.left_material, *pb.right_material, ws);
-      const double scale = std::abs(r.left_star.p) + std::abs(r.right_star.p) + std::abs(r.left_star.s) + std::abs(r.right_star.s);
-      EXPECT_NEAR(r.left_star.sigma(), r.right_star.sigma(), 4 * test::kEps * scale) << pb.describe();
-      EXPECT_EQ(r.sigma_star, r.sigma_star_right);
-      multi += pb.left_material != pb.right_material;
-      plastic += r.plastic_left || r.plastic_right;
-    }
-  }
-  // The sample exercises what it claims to: multi-material and plastic problems are both present.
-  EXPECT_GT(multi, 400u);
-  EXPECT_GT(plastic, 100u);
 }
 
 TEST(Mhllcep, YieldStateSatisfiesRankineHugoniot) {

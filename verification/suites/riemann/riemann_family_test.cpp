@@ -1,189 +1,119 @@
-// Properties every HLLC-type solver must have, as typed tests over MHLLCEP and HLLCE
-// (riemann/mhllcep.hpp, riemann/hllce.hpp), for both wave-speed strategies of the paper family.
-//
-// Round-off scales used below (measured spreads are quoted where a bound is set from them):
-//  * velocities: u* = (sigma_l - sigma_r + m_l u_l - m_r u_r) / (m_l - m_r) with mass fluxes
-//    m ~ rho c ~ 4e7 kg/m^2/s; the numerator's terms reach |sigma| + |m u| ~ 1e10, so one ulp of
-//    it is ~ eps (|sigma| + |m u|) / |m| — `u_scale` below. The yield state divides by
-//    tau = 1/rho - 1/rho~ with rho~/rho - 1 ~ Y0/(2 mu) ~ 1e-3, which amplifies round-off by
-//    ~1e3; hence bounds of 1e-12 relative to the natural scale (~4500 eps) where a yield state
-//    is involved, and 64 eps elsewhere.
+// Every built-in solver with every wave-speed strategy, held to every check of the harness's check
+// library (ep1d/harness/riemann_checks.hpp: the one definition of each invariant, its problem
+// generator, residual and bound, shared with `ep1d verify riemann`). A check the solver claims
+// must pass; a check it does not claim must fail, so the table that `ep1d list` prints is the
+// measurement both ways. The problems go through the Riemann protocol's lines (riemann_protocol.hpp),
+// as an external solver's do. The bounds and their reasons are in the check table
+// (verification/harness/src/riemann_checks.cpp, file comment: the round-off scales).
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <algorithm>
+#include <string>
+#include <tuple>
 
-#include "ep1d/riemann/solvers.hpp"
-#include "ep1d_test.hpp"
+#include "ep1d/harness/riemann_checks.hpp"
+#include "ep1d/harness/riemann_protocol.hpp"
 
 namespace ep1d {
 namespace {
 
-template <class Solver>
-struct SolverTraits;
-
-template <>
-struct SolverTraits<MhllcepSolver> {
-  static constexpr RiemannSolverKind kind = RiemannSolverKind::mhllcep;
-};
-template <>
-struct SolverTraits<HllceSolver> {
-  static constexpr RiemannSolverKind kind = RiemannSolverKind::hllce;
+struct Config {
+  RiemannSolverKind solver;
+  WaveSpeeds wave_speeds;
 };
 
-template <class Solver>
-RiemannResult solve(const State& l, const State& r, const Material& ml, const Material& mr, WaveSpeeds ws) {
-  return with_media(ml, mr, [&](const auto& a, const auto& b) { return Solver{}(l, r, a, b, ws); });
+std::vector<Config> configs() {
+  std::vector<Config> v;
+  for (const auto& s : choices(RiemannSolverKind{}))
+    for (const auto& w : choices(WaveSpeeds{}))
+      if (s.value != RiemannSolverKind::exact || w.value == WaveSpeeds::paper) v.push_back({s.value, w.value});
+  return v;
 }
 
-/// The velocity scale of a problem: max |u| plus the stress scale over the impedance scale.
-double u_scale(const State& l, const State& r, const Material& ml, const Material& mr) {
-  const double zl = with_medium(ml, [&](const auto& m) { return l.rho * std::sqrt(elastic_sound_speed2(m, l)); });
-  const double zr = with_medium(mr, [&](const auto& m) { return r.rho * std::sqrt(elastic_sound_speed2(m, r)); });
-  return std::fmax(std::abs(l.u), std::abs(r.u)) + (std::abs(l.sigma()) + std::abs(r.sigma())) / std::fmin(zl, zr);
+std::vector<const harness::Check*> checks() {
+  std::vector<const harness::Check*> v;
+  for (const auto& c : harness::riemann_checks()) v.push_back(&c);
+  return v;
 }
 
-/// The stress scale: sigma* = sigma_K - m_K (u* - u_K), so a rounding of u* (~ eps u_scale) is
-/// multiplied by the impedance m ~ rho c: max |sigma| + max |s| + max(rho c) u_scale.
-double sigma_scale(const State& l, const State& r, const Material& ml, const Material& mr) {
-  const double zl = with_medium(ml, [&](const auto& m) { return l.rho * std::sqrt(elastic_sound_speed2(m, l)); });
-  const double zr = with_medium(mr, [&](const auto& m) { return r.rho * std::sqrt(elastic_sound_speed2(m, r)); });
-  return std::fmax(std::abs(l.sigma()), std::abs(r.sigma())) + std::fmax(std::abs(l.s), std::abs(r.s)) +
-         std::fmax(zl, zr) * u_scale(l, r, ml, mr);
+using Param = std::tuple<Config, const harness::Check*>;
+
+std::string param_name(const ::testing::TestParamInfo<Param>& info) {
+  const auto& [cfg, check] = info.param;
+  std::string n = std::string(name_of(cfg.solver));
+  if (cfg.solver != RiemannSolverKind::exact) n += "_" + std::string(name_of(cfg.wave_speeds));
+  n += "_" + std::string(check->name);
+  for (char& ch : n)
+    if (ch == '-') ch = '_';
+  return n;
 }
 
-template <class Solver>
-class RiemannFamily : public ::testing::Test {};
-using Solvers = ::testing::Types<MhllcepSolver, HllceSolver>;
-TYPED_TEST_SUITE(RiemannFamily, Solvers);
+class BuiltinSolverChecks : public ::testing::TestWithParam<Param> {};
 
-constexpr WaveSpeeds kStrategies[] = {WaveSpeeds::paper, WaveSpeeds::plastic_aware};
-constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50 (several hundred problems)
-
-TYPED_TEST(RiemannFamily, EqualStatesAreAFixedPoint) {
-  // Consistency: W_l = W_r gives u* = u, sigma* = sigma and no plastic wave. The HLLC formulas
-  // reduce to identities up to a few roundings (u* to ~8 ulps of u_scale).
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(1001, kProblems)) {
-      const State& w = pb.left;
-      const Material& m = *pb.left_material;
-      const RiemannResult r = solve<TypeParam>(w, w, m, m, ws);
-      const double us = u_scale(w, w, m, m);
-      EXPECT_NEAR(r.u_star, w.u, 16 * test::kEps * us) << test::to_string(w);
-      EXPECT_NEAR(r.sigma_star, w.sigma(), 16 * test::kEps * sigma_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_NEAR(r.sigma_star_right, w.sigma(), 16 * test::kEps * sigma_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_left) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_right) << test::to_string(w);
-    }
+TEST_P(BuiltinSolverChecks, HoldExactlyWhatTheSolverClaims) {
+  const auto& [cfg, check] = GetParam();
+  const auto claims = harness::builtin_claims(cfg.solver, cfg.wave_speeds);
+  const bool claimed = std::find(claims.begin(), claims.end(), check->name) != claims.end();
+  const auto subject = harness::builtin_subject(cfg.solver, cfg.wave_speeds);
+  const harness::CheckResult r = harness::run_check(*check, *subject, 20190601, check->default_problems, claimed);
+  RecordProperty("worst", std::to_string(r.worst));
+  std::printf("%s: %s\n", subject->name().c_str(), r.message().c_str());
+  EXPECT_TRUE(r.applicable) << r.message();  // every built-in reports star states, speeds and energies
+  EXPECT_EQ(r.bad_answers, 0u) << r.message();
+  if (claimed) {
+    EXPECT_TRUE(r.passed()) << r.message();
+  } else {
+    // Not a round-off miss: each unclaimed check fails on several problems (MODEL.md section 3
+    // says why for each solver; the counts are printed above).
+    EXPECT_FALSE(r.passed()) << "passes but is not claimed; add it to builtin_claims: " << r.message();
+    EXPECT_GE(r.failures, 3u) << r.message();
   }
 }
 
-TYPED_TEST(RiemannFamily, MirrorSymmetry) {
-  // Swap the sides and negate the velocities: u* is negated and sigma* unchanged. The algorithms
-  // are not written symmetrically (sigma* comes from the left relation), so agreement is to
-  // round-off: 1e-12 of the scales (see the file comment for why yield states cost ~1e3 ulps).
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(1002, kProblems)) {
-      const State ml{pb.right.rho, -pb.right.u, pb.right.p, pb.right.s};
-      const State mr{pb.left.rho, -pb.left.u, pb.left.p, pb.left.s};
-      const RiemannResult a = solve<TypeParam>(pb.left, pb.right, *pb.left_material, *pb.right_material, ws);
-      const RiemannResult b = solve<TypeParam>(ml, mr, *pb.right_material, *pb.left_material, ws);
-      const double us = u_scale(pb.left, pb.right, *pb.left_material, *pb.right_material);
-      const double ss = sigma_scale(pb.left, pb.right, *pb.left_material, *pb.right_material);
-      EXPECT_NEAR(a.u_star, -b.u_star, 1e-12 * us) << pb.describe();
-      EXPECT_NEAR(a.sigma_star, b.sigma_star_right, 1e-12 * ss) << pb.describe();
-      EXPECT_NEAR(a.sigma_star_right, b.sigma_star, 1e-12 * ss) << pb.describe();
-      EXPECT_EQ(a.plastic_left, b.plastic_right) << pb.describe();
-      EXPECT_EQ(a.plastic_right, b.plastic_left) << pb.describe();
+INSTANTIATE_TEST_SUITE_P(All, BuiltinSolverChecks, ::testing::Combine(::testing::ValuesIn(configs()), ::testing::ValuesIn(checks())),
+                         param_name);
+
+// The generators exercise what their checks are about.
+TEST(RiemannCheckProblems, CoverEveryClassAndThePlasticAndMultiMaterialCases) {
+  const auto subject = harness::builtin_subject(RiemannSolverKind::mhllcep, WaveSpeeds::paper);
+  for (const auto& c : harness::riemann_checks()) {
+    const auto ps = c.generate(20190601, c.default_problems);
+    ASSERT_GE(ps.size(), c.default_problems / 2) << c.name;  // exact-shock-only filters its draws
+    std::size_t multi = 0, plastic = 0;
+    const auto posed = c.pose ? c.pose(ps) : ps;
+    const auto answers = subject->solve(posed);
+    for (std::size_t i = 0; i < ps.size(); ++i) multi += ps[i].left_material.name != ps[i].right_material.name;
+    for (const auto& a : answers) plastic += a.plastic_left || a.plastic_right;
+    std::printf("%-26s %4zu problems: %4zu multi-material, %4zu answers with a plastic wave\n", std::string(c.name).c_str(),
+                ps.size(), multi, plastic);
+    if (c.name == "stress-continuity") {
+      // Half of its problems are two metals both at yield: where HLLCE's sigma* jumps.
+      EXPECT_GE(multi, ps.size() / 2) << c.name;
+      EXPECT_GE(plastic, ps.size() / 4) << c.name;
     }
+    if (c.name == "rankine-hugoniot-momentum" || c.name == "mirror-symmetry") {
+      EXPECT_GE(multi, ps.size() / 4) << c.name;
+      EXPECT_GE(plastic, ps.size() / 10) << c.name;  // the jump relations are taken from the precursor's state
+    }
+  }
+  for (harness::ProblemClass pc : harness::kProblemClasses) {
+    const auto ps = harness::class_problems(pc, 7, 30);
+    EXPECT_EQ(ps.size(), 30u);
+    for (const auto& p : ps) EXPECT_EQ(p.problem_class, pc);
   }
 }
 
-TYPED_TEST(RiemannFamily, StarStatesSatisfyHllcJumpConditions) {
-  // Across each inner wave lambda_K (from the state ahead of it: the yield state behind a
-  // precursor, or the input state), mass and momentum jump conditions hold:
-  //   rho*(lambda - u*) = rho~(lambda - u~),  sigma* = sigma~ - rho~(lambda - u~)(u* - u~).
-  // Products of O(1e10) terms: 64 ulps of the flux scale (1e-12 with a yield state, see above).
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(1003, kProblems)) {
-      const RiemannResult r = solve<TypeParam>(pb.left, pb.right, *pb.left_material, *pb.right_material, ws);
-      const ThermoState* ahead[2] = {&r.yield_left, &r.yield_right};
-      const ThermoState* star[2] = {&r.left_star, &r.right_star};
-      const double lambda[2] = {r.lambda_left, r.lambda_right};
-      const double sigma_star[2] = {r.sigma_star, r.sigma_star_right};
-      for (int k = 0; k < 2; ++k) {
-        const ThermoState& a = *ahead[k];
-        const double m_ahead = a.rho * (lambda[k] - a.u);
-        const double m_star = star[k]->rho * (lambda[k] - r.u_star);
-        const double tol_m = 1e-12 * std::abs(m_ahead);
-        EXPECT_NEAR(m_star, m_ahead, tol_m) << "side " << k << " " << pb.describe();
-        // Momentum with the star sigma the solver used on that side, before the deviator update:
-        // for MHLLCEP sigma* is common; HLLCE's momentum relation holds with its linearised s.
-        if (SolverTraits<TypeParam>::kind == RiemannSolverKind::mhllcep) {
-          const double lhs = sigma_star[k];
-          const double rhs = a.sigma() - m_ahead * (r.u_star - a.u);
-          EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(a.sigma()) + std::abs(m_ahead * (r.u_star - a.u)) + 1.0))
-              << "side " << k << " " << pb.describe();
-        }
-      }
+TEST(RiemannCheckProblems, AreReproducibleFromTheSeed) {
+  for (const auto& c : harness::riemann_checks()) {
+    const auto a = c.generate(42, 20), b = c.generate(42, 20), d = c.generate(43, 20);
+    ASSERT_EQ(a.size(), b.size());
+    bool same = true, differs = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      same = same && a[i].left.rho == b[i].left.rho && a[i].right.u == b[i].right.u && a[i].id == b[i].id;
+      if (i < d.size()) differs = differs || a[i].left.rho != d[i].left.rho;
     }
-  }
-}
-
-TYPED_TEST(RiemannFamily, FluidLimitIsClassicalHllc) {
-  // mu = Y0 = 0: both solvers are Toro's HLLC (Toro 2009, section 10.4.2, eqs. 10.37 and 10.40
-  // in Lagrangian form: p* = p_K + rho_K (S_K - u_K)(S* - u_K)) with the same speed estimates,
-  // written here independently. Same operations in a different order: 64 ulps.
-  const Material fluids[] = {
-      Material{"air", make_ideal_gas(1.4), Hydrodynamic{}},
-      Material{"water", make_stiffened_gas(4.4, 6e8), Hydrodynamic{}},
-      Material{"copper-fluid", builtin_material("copper").eos, Hydrodynamic{}},
-  };
-  std::mt19937_64 rng(1004);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const Material& ml : fluids) {
-      for (const Material& mr : fluids) {
-        for (int i = 0; i < 50; ++i) {
-          const auto draw = [&](const Material& m) {
-            const bool gas = std::holds_alternative<IdealGas>(m.eos);
-            const double rho = gas ? 0.1 + 2 * unit(rng) : (m.name == "water" ? 1000.0 : 8930.0) * (0.99 + 0.02 * unit(rng));
-            const double p = gas ? 1e4 + 1e6 * unit(rng) : 1e5 + 1e9 * unit(rng);
-            const double umax = gas ? 300.0 : 100.0;
-            return State{rho, umax * (2 * unit(rng) - 1), p, 0.0};
-          };
-          const State l = draw(ml), r = draw(mr);
-          const RiemannResult res = solve<TypeParam>(l, r, ml, mr, ws);
-          const double al = with_medium(ml, [&](const auto& m) { return std::sqrt(bulk_sound_speed2(m.eos, l.rho, l.p)); });
-          const double ar = with_medium(mr, [&](const auto& m) { return std::sqrt(bulk_sound_speed2(m.eos, r.rho, r.p)); });
-          const double sl = std::min({l.u - al, r.u - ar, 0.0});
-          const double sr = std::max({l.u + al, r.u + ar, 0.0});
-          const double s_star = (r.p - l.p + l.rho * l.u * (sl - l.u) - r.rho * r.u * (sr - r.u)) /
-                                (l.rho * (sl - l.u) - r.rho * (sr - r.u));
-          const double p_star = l.p + l.rho * (sl - l.u) * (s_star - l.u);
-          const double us = std::fmax(std::abs(l.u), std::abs(r.u)) + (l.p + r.p) / std::fmin(l.rho * al, r.rho * ar);
-          const double ps = l.p + r.p + std::abs(p_star) + std::fmax(l.rho * al, r.rho * ar) * us;
-          EXPECT_NEAR(res.u_star, s_star, 64 * test::kEps * us) << ml.name << "|" << mr.name;
-          EXPECT_NEAR(res.sigma_star, -p_star, 64 * test::kEps * ps) << ml.name << "|" << mr.name;
-          EXPECT_NEAR(res.sigma_star_right, -p_star, 64 * test::kEps * ps);
-          EXPECT_NEAR(res.left_star.rho, l.rho * (sl - l.u) / (sl - s_star), 64 * test::kEps * res.left_star.rho);
-          EXPECT_NEAR(res.right_star.rho, r.rho * (sr - r.u) / (sr - s_star), 64 * test::kEps * res.right_star.rho);
-          EXPECT_EQ(res.left_star.s, 0.0);
-          EXPECT_EQ(res.right_star.s, 0.0);
-        }
-      }
-    }
-  }
-}
-
-TYPED_TEST(RiemannFamily, StarEnergyIsConsistentWithTheEos) {
-  // The reported e of each star state is the EOS inverse of its (rho, p): p(rho*, e*) = p*.
-  for (const auto& pb : test::random_problems(1005, 120)) {
-    const RiemannResult r = solve<TypeParam>(pb.left, pb.right, *pb.left_material, *pb.right_material, WaveSpeeds::paper);
-    const double pl = pressure(pb.left_material->eos, r.left_star.rho, r.left_star.e);
-    const double pr = pressure(pb.right_material->eos, r.right_star.rho, r.right_star.e);
-    const double scale = 1e10;  // |A(rho)| ~ rho0 a0^2 f ~ 1e10 Pa dominates the rounding of p = A + B e
-    EXPECT_NEAR(pl, r.left_star.p, 16 * test::kEps * scale);
-    EXPECT_NEAR(pr, r.right_star.p, 16 * test::kEps * scale);
+    EXPECT_TRUE(same) << c.name;
+    EXPECT_TRUE(differs) << c.name;
   }
 }
 

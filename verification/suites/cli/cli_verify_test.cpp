@@ -1,0 +1,142 @@
+// `ep1d verify riemann` through the real executable: the built-in solvers' cards, the worked
+// external example (verification/examples/python-hll, Python speaking the Riemann protocol) with
+// the card it must get, ep1d itself as an external command, and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace ep1d {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CliResult;
+using test::run_cli;
+
+const std::string kExample = fs::path(EP1D_SCENES_DIR).parent_path() / "examples" / "python-hll";
+const std::string kPythonCommand = "/usr/bin/python3 " + test::shell_quote(kExample + "/hll_riemann.py");
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ep1d-verify-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+nlohmann::json read(const fs::path& f) {
+  std::ifstream in(f);
+  return nlohmann::json::parse(in);
+}
+
+/// check name -> {claimed, passed}
+std::map<std::string, std::pair<bool, bool>> verdicts(const nlohmann::json& card) {
+  std::map<std::string, std::pair<bool, bool>> m;
+  for (const auto& c : card.at("checks")) m[c.at("check")] = {c.at("claimed"), c.at("passed")};
+  return m;
+}
+
+TEST(CliVerify, BuiltinSolverWritesItsCardAndPassesItsClaims) {
+  const fs::path d = temp_dir("builtin");
+  const CliResult r = run_cli({"verify", "riemann", "--solver", "mhllcep", "--scale", "0.2", "--out", (d / "card.json").string(),
+                               "--markdown", (d / "card.md").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("every claimed check passes"), std::string::npos) << r.out;
+  const auto card = read(d / "card.json");
+  EXPECT_FALSE(card.at("broken").get<bool>());
+  EXPECT_EQ(card.at("checks").size(), 12u);
+  EXPECT_EQ(card.at("accuracy").size(), 7u);
+  EXPECT_TRUE(card.contains("provenance"));
+  const auto v = verdicts(card);
+  EXPECT_EQ(v.at("stress-continuity"), std::make_pair(true, true));
+  EXPECT_EQ(v.at("exact-shock-only"), std::make_pair(false, false));  // with the paper's speeds
+  std::ifstream md(d / "card.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("# Riemann report card: mhllcep (paper)"), std::string::npos);
+  EXPECT_NE(text.find("| stress-continuity | yes |"), std::string::npos) << text;
+  fs::remove_all(d);
+}
+
+TEST(CliVerify, AClaimThatFailsExitsOneAndNamesTheCheck) {
+  // HLLCE carries p* continuous, so its sigma* jumps at a contact between two yielded metals.
+  const CliResult r = run_cli({"verify", "riemann", "--solver", "hllce", "--claims", "stress-continuity", "--scale", "0.2"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("stress-continuity: FAIL (claimed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst at stress-continuity/"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a claimed check fails"), std::string::npos) << r.out;
+}
+
+TEST(CliVerify, ThePythonExampleGetsTheCardItMust) {
+  const fs::path d = temp_dir("python");
+  const CliResult r = run_cli({"verify", "riemann", "--command", kPythonCommand, "--capabilities", kExample + "/capabilities.json",
+                               "--out", (d / "card.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto v = verdicts(read(d / "card.json"));
+  for (const char* claimed : {"fixed-point", "mirror-symmetry", "galilean-invariance", "velocity-continuity",
+                              "stress-continuity", "rankine-hugoniot-momentum", "star-eos", "yield-surface"})
+    EXPECT_EQ(v.at(claimed), std::make_pair(true, true)) << claimed;
+  // What a two-wave solver without a contact wave must fail: one density for both materials breaks
+  // the mass jump across each wave; it is not HLLC in the fluid limit, nor exact on shocks; and the
+  // acoustic waves do not bound the contact in strong gas rarefactions.
+  for (const char* fails : {"rankine-hugoniot-mass", "fluid-hllc", "exact-shock-only", "wave-ordering"})
+    EXPECT_EQ(v.at(fails), std::make_pair(false, false)) << fails;
+  // Claiming one of them makes the verification fail.
+  const CliResult claimed = run_cli({"verify", "riemann", "--command", kPythonCommand, "--claims", "rankine-hugoniot-mass",
+                                     "--checks", "rankine-hugoniot-mass", "--scale", "0.2"});
+  EXPECT_EQ(claimed.exit_code, 1) << claimed.out << claimed.err;
+  EXPECT_NE(claimed.out.find("rankine-hugoniot-mass: FAIL (claimed)"), std::string::npos) << claimed.out;
+  fs::remove_all(d);
+}
+
+TEST(CliVerify, Ep1dAsAnExternalCommandGetsTheBuiltinCard) {
+  const fs::path d = temp_dir("self");
+  const std::string self = test::shell_quote(EP1D_CLI) + " riemann --solver mhllcep --batch /dev/stdin";
+  const CliResult a = run_cli({"verify", "riemann", "--solver", "mhllcep", "--scale", "0.1", "--out", (d / "a.json").string()});
+  const CliResult b = run_cli({"verify", "riemann", "--command", self, "--scale", "0.1", "--out", (d / "b.json").string()});
+  ASSERT_EQ(a.exit_code, 0) << a.out << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.out << b.err;  // no claims for a command: nothing to break
+  const auto ca = read(d / "a.json"), cb = read(d / "b.json");
+  for (std::size_t i = 0; i < ca.at("checks").size(); ++i) {
+    EXPECT_EQ(ca["checks"][i]["worst"], cb["checks"][i]["worst"]) << ca["checks"][i]["check"];
+    EXPECT_EQ(ca["checks"][i]["passed"], cb["checks"][i]["passed"]) << ca["checks"][i]["check"];
+  }
+  fs::remove_all(d);
+}
+
+TEST(CliVerify, BadInputIsExitTwoAndWritesNothing) {
+  const fs::path d = temp_dir("bad");
+  const std::string out = (d / "card.json").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string needle;
+  };
+  const Case cases[] = {
+      {{"verify", "riemann", "--out", out}, "--solver NAME or --command"},
+      {{"verify", "riemann", "--solver", "mhllcep", "--command", "cat", "--out", out}, "--command"},
+      {{"verify", "riemann", "--solver", "mhlcep", "--out", out}, "did you mean \"mhllcep\""},
+      {{"verify", "riemann", "--solver", "mhllcep", "--checks", "mirror-symetry", "--out", out}, "did you mean \"mirror-symmetry\""},
+      {{"verify", "riemann", "--solver", "mhllcep", "--scale", "-1", "--out", out}, "--scale"},
+      {{"verify", "riemann", "--command", "cat", "--wave-speeds", "paper", "--out", out}, "--wave-speeds"},
+      {{"verify", "riemann", "--command", "cat", "--capabilities", (d / "missing.json").string(), "--out", out}, "missing.json"},
+      {{"verify", "scheme", "--solver", "mhllcep"}, "riemann"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run_cli(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.needle << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.needle;
+  }
+  std::ofstream(d / "caps.json") << R"({"claims": ["fixed-point", "mirror-symetry"]})";
+  const CliResult r = run_cli({"verify", "riemann", "--command", "cat", "--capabilities", (d / "caps.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("caps.json: claims[1]"), std::string::npos) << r.err;
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace ep1d
