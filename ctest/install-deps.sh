@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev                 # JSON scenes and outputs
   libboost-dev                       # Boost.Math (header-only: roots, quadrature)
   python3-matplotlib                 # report plots (Debian's /usr/bin/python3)
+  python3-numpy                      # the external-scheme example (verification/examples/python-godunov)
   valgrind                           # instruction counts for the performance report
 )
 

@@ -3,6 +3,10 @@
 // Prints one line per check; --markdown / --out write the report card. Exit 1 when a check the
 // solver claims does not pass.
 #include <array>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <unistd.h>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -12,29 +16,45 @@
 #include "ep1d/core/options.hpp"
 #include "ep1d/harness/riemann_checks.hpp"
 #include "ep1d/harness/riemann_protocol.hpp"
+#include "ep1d/harness/scheme_protocol.hpp"
+#include "ep1d/harness/study.hpp"
+#include "ep1d/harness/convergence.hpp"
 #include "ep1d/io/json_reader.hpp"
 
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 11> kOptions{{
+constexpr std::array<OptionSpec, 15> kOptions{{
     {.name = "solver", .value = "NAME", .help = "a built-in Riemann solver (ep1d list); claims: what ep1d list says it satisfies",
-     .group = "subject"},
+     .forms = "riemann", .group = "subject"},
     {.name = "command", .value = "\"CMD ARGS\"",
-     .help = "an external solver: run with sh -c, problem lines on stdin, one answer line per problem on stdout",
+     .help = "riemann: an external solver, problem lines on stdin, one answer line per problem on stdout; scheme: "
+             "the code to run, with {scene}, {cells} and {out} in its arguments",
      .group = "subject"},
-    {.name = "wave-speeds", .value = "NAME", .help = "the built-in solver's wave-speed strategy (default: paper)", .inside = "solver"},
-    {.name = "claims", .value = "CHECK,...", .help = "the checks the solver claims (default: none for a command)", .group = "claims"},
-    {.name = "capabilities", .value = "FILE", .help = "JSON {\"solver\": NAME, \"claims\": [CHECK, ...]}", .group = "claims"},
-    {.name = "checks", .value = "CHECK,...", .help = "run only these checks (default: all)"},
-    {.name = "seed", .value = "N", .help = "seed of the problem generators (default 20190601)"},
-    {.name = "scale", .value = "X", .help = "multiply every check's problem count (default 1; 0.1 for a quick look)"},
-    {.name = "timeout", .value = "SECONDS", .help = "per batch of one check, for a command (default 60)"},
+    {.name = "wave-speeds", .value = "NAME", .help = "the built-in solver's wave-speed strategy (default: paper)",
+     .forms = "riemann", .inside = "solver"},
+    {.name = "claims", .value = "CHECK,...", .help = "the checks the solver claims (default: none for a command)",
+     .forms = "riemann", .group = "claims"},
+    {.name = "capabilities", .value = "FILE", .help = "JSON {\"solver\": NAME, \"claims\": [CHECK, ...]}", .forms = "riemann",
+     .group = "claims"},
+    {.name = "checks", .value = "CHECK,...", .help = "run only these checks (default: all)", .forms = "riemann"},
+    {.name = "seed", .value = "N", .help = "seed of the problem generators (default 20190601)", .forms = "riemann"},
+    {.name = "scale", .value = "X", .help = "multiply every check's problem count (default 1; 0.1 for a quick look)",
+     .forms = "riemann"},
+    {.name = "cells", .value = "N,...", .help = "the ladder, coarse to fine (default 100,200,400,800)", .forms = "scheme"},
+    {.name = "min-order", .value = "X",
+     .help = "exit 1 when the fitted L1 order of u or sigma on a scene is below X (default: report only)", .forms = "scheme"},
+    {.name = "threads", .value = "N", .help = "runs in parallel (default 1)", .forms = "scheme"},
+    {.name = "work-dir", .value = "DIR", .help = "where the scene and output files go (default: a temporary folder, removed)",
+     .forms = "scheme"},
+    {.name = "timeout", .value = "SECONDS", .help = "riemann: per check's batch (default 60); scheme: per run (default 600)"},
     {.name = "out", .value = "FILE", .help = "the report card as JSON (written atomically)"},
     {.name = "markdown", .value = "FILE", .help = "the report card as Markdown (written atomically)"},
 }};
 
-constexpr std::array<UsageForm, 1> kForms{{{.name = "riemann", .subcommand = true}}};
+constexpr std::array<UsageForm, 2> kForms{{{.name = "riemann", .subcommand = true},
+                                           {.name = "scheme", .subcommand = true, .operands = "SCENE.json...",
+                                            .max_operands = kManyOperands}}};
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> v;
@@ -76,13 +96,13 @@ std::vector<std::string> capabilities(const std::string& file) {
   }
 }
 
-int run(std::span<const std::string> argv) {
-  const Args args(argv, kVerifyCommand);
+int run_riemann(const Args& args) {
   const auto solver_name = args.value("solver");
   const auto command = args.value("command");
   if (!solver_name && !command) throw InputError("--solver", "give the solver to verify: --solver NAME or --command \"CMD\"");
   if (args.value("wave-speeds") && !solver_name) throw InputError("--wave-speeds", "only with --solver");
   if (args.value("timeout") && !command) throw InputError("--timeout", "only with --command");
+  if (!args.positional().empty()) throw InputError(args.positional().front(), "verify riemann takes no operands");
 
   harness::VerifyOptions o;
   if (const auto s = args.value("seed")) o.seed = parse_count(*s, "--seed");
@@ -117,6 +137,98 @@ int run(std::span<const std::string> argv) {
   return card.broken() ? kExitCheckFailed : kExitOk;
 }
 
+int run_scheme(const Args& args) {
+  const auto command = args.value("command");
+  if (!command) throw InputError("--command", "give the code to verify: --command \"CMD {scene} {cells} {out}\"");
+  for (const char* key : {"{scene}", "{cells}", "{out}"})
+    if (command->find(key) == std::string::npos)
+      throw InputError("--command", std::string("the command does not contain ") + key + " (the scheme protocol: README.md)");
+  if (args.positional().empty()) throw InputError("SCENE", "give at least one Riemann-type scene (verification/scenes/*.json)");
+  std::vector<std::size_t> cells{100, 200, 400, 800};
+  if (const auto c = args.value("cells")) {
+    cells.clear();
+    for (const auto& item : split(*c)) cells.push_back(parse_count(item, "--cells"));
+  }
+  const double timeout = args.value("timeout") ? parse_positive(*args.value("timeout"), "--timeout") : 600.0;
+  const bool check_order = args.value("min-order").has_value();
+  const double min_order = check_order ? parse_positive(*args.value("min-order"), "--min-order") : 0.0;
+  const unsigned threads = args.value("threads") ? unsigned(parse_count(*args.value("threads"), "--threads")) : 1u;
+
+  namespace fs = std::filesystem;
+  const bool own_dir = !args.value("work-dir");
+  const fs::path dir = own_dir ? fs::temp_directory_path() / ("ep1d-verify-scheme-" + std::to_string(::getpid()))
+                               : fs::path(*args.value("work-dir"));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path d;
+    bool on;
+    ~Cleanup() {
+      std::error_code ec;
+      if (on) fs::remove_all(d, ec);
+    }
+  } cleanup{dir, own_dir};
+
+  io::OrderedJson studies = io::OrderedJson::array();
+  std::string md = "# Scheme report card: " + *command + "\n\n";
+  bool below = false, failed = false;
+  std::cout << "ep1d verify scheme: " << *command << "\n";
+  for (const std::string& scene : args.positional()) {
+    harness::StudySpec spec;
+    spec.scene_file = scene;
+    spec.cells = cells;
+    spec.reference = harness::ReferenceKind::exact;
+    spec.threads = threads;
+    spec.runner = harness::command_level_runner(*command, io::read_json_file(scene), dir.string(), timeout);
+    harness::StudyResult r;
+    try {
+      r = harness::run_study(spec);
+    } catch (const InputError& e) {
+      throw e.in_file(scene);
+    } catch (const PhysicsError&) {
+      throw;
+    } catch (const std::exception& e) {  // the external code failed: reported, the other scenes still run
+      failed = true;
+      std::cout << "  " << scene << ": FAIL: " << e.what() << "\n";
+      md += "## " + scene + "\n\n**The code failed:** " + std::string(e.what()) + "\n\n";
+      studies.push_back({{"scene_file", scene}, {"error", e.what()}});
+      continue;
+    }
+    io::OrderedJson j = harness::to_json(r);
+    j["scene_file"] = scene;
+    std::string line = "  " + r.scene + ":";
+    for (const harness::Field f : {harness::Field::u, harness::Field::sigma}) {
+      std::vector<double> l1;
+      for (const auto& n : r.fields[std::size_t(f)].norms) l1.push_back(n.L1);
+      const double order = harness::fit_power_law(l1, r.h).order;
+      char b[64];
+      std::snprintf(b, sizeof b, " L1 order %s %.2f", std::string(name_of(f)).c_str(), order);
+      line += b;
+      if (check_order && !(order >= min_order)) {
+        below = true;
+        line += " (below the minimum)";
+      }
+    }
+    std::cout << line << "\n";
+    md += "## " + r.scene + "\n\n" + harness::to_markdown(r) + "\n";
+    studies.push_back(std::move(j));
+  }
+  io::OrderedJson card{{"command", *command}, {"cells", cells}, {"studies", studies}};
+  if (const auto f = args.value("out")) io::write_file_atomic(*f, card.dump(1) + "\n");
+  if (const auto f = args.value("markdown")) io::write_file_atomic(*f, md);
+  if (failed || below) {
+    std::cout << (failed ? "the code failed on a scene\n" : "an order is below --min-order\n");
+    return kExitCheckFailed;
+  }
+  std::cout << "every scene ran\n";
+  return kExitOk;
+}
+
+int run(std::span<const std::string> argv) {
+  const Args args(argv, kVerifyCommand);
+  if (args.subcommand() == "scheme") return run_scheme(args);
+  return run_riemann(args);
+}
+
 /// The help's notes: the check names from the check table (one home), wrapped.
 std::string make_notes() {
   std::string s = "CHECK:", line = s;
@@ -128,14 +240,18 @@ std::string make_notes() {
     s += " " + std::string(c.name);
     line += " " + std::string(c.name);
   }
-  return s + "\n(what each asserts, and its bound: the report card; the protocol: README.md, \"Verifying your solver\")";
+  return s + "\n(what each asserts, and its bound: the report card; the protocols: README.md, \"Verifying your solver\").\n"
+             "scheme: {scene} is a scene file with materials inline and each layer's cells set for N; {out} must\n"
+             "receive {\"t\", \"cells\": {\"x\", \"dx\", \"rho\", \"u\", \"p\", \"s_xx\"}} (the ep1d run format)";
 }
 const std::string kNotes = make_notes();
 
 }  // namespace
 
 const Command kVerifyCommand{
-    "verify", "run the invariant checks on a Riemann solver (built-in, or an external command) and write its report card",
+    "verify",
+    "verify a solver: the invariant checks on a Riemann solver (built-in or an external command), or an external "
+    "scheme's convergence on the harness's scenes; write the report card",
     kForms, kOptions,
     kNotes,
     run};

@@ -22,7 +22,7 @@ acoustic impedances Z_K = rho_K c_K (mass speeds -Z_L and +Z_R). The HLL state a
     sigma* = (Z_R sigma_L + Z_L sigma_R + Z_L Z_R (u_R - u_L)) / (Z_L + Z_R),
     tau*   = (Z_L tau_L + Z_R tau_R + u_R - u_L) / (Z_L + Z_R),
 one specific volume for both sides. Each side's deviator follows the hypo-elastic path to it,
-s*_K = s_K + (4/3) mu_K ln(rho* / rho_K), returned to its own yield surface; p*_K = s*_K - sigma*
+s*_K = s_K - (4/3) mu_K ln(rho* / rho_K), returned to its own yield surface; p*_K = s*_K - sigma*
 keeps the stress continuous, and e*_K is the EOS inverse of (rho*, p*_K). The wave speeds reported
 are u_L - c_L and u_R + c_R. It has no contact wave (rho* is one density for both materials) and no
 plastic wave: it does not satisfy the Rankine-Hugoniot relations across each wave, and it is not
@@ -109,7 +109,7 @@ def solve(left, right):
     rho = 1.0 / tau
     out = {"u_star": u, "sigma_star": sigma, "lambda_left": l.u - l.c, "lambda_right": r.u + r.c}
     for key, side in (("left", l), ("right", r)):
-        trial = side.s + (4.0 / 3.0) * side.m.mu * math.log(rho / side.rho)
+        trial = side.s - (4.0 / 3.0) * side.m.mu * math.log(rho / side.rho)
         s = side.m.clamp(trial)
         p = s - sigma
         out[key + "_star"] = {"rho": rho, "u": u, "p": p, "s_xx": s, "e": side.m.eos.energy(rho, p)}

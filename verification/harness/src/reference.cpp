@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "ep1d/core/error.hpp"
 #include "ep1d/scheme/mesh.hpp"
@@ -44,18 +45,41 @@ Profile profile_of(const io::Json& doc, const std::string& what) {
     const io::Json& c = doc.at("cells");
     p.x = c.at("x").get<std::vector<double>>();
     p.dx = c.at("dx").get<std::vector<double>>();
-    for (const auto& f : kFields) p[f.value] = c.at(std::string(f.name)).get<std::vector<double>>();
-    // Materials are written by name (ep1d run) or by index: map names to indices in order of appearance.
-    std::vector<std::string> names;
-    for (const auto& m : c.at("material")) {
-      if (m.is_number()) {
-        p.material.push_back(m.get<std::uint32_t>());
-        continue;
+    const std::size_t n = p.x.size();
+    for (const auto& f : kFields) {
+      const std::string key(f.name);
+      if (c.contains(key)) p[f.value] = c.at(key).get<std::vector<double>>();
+      else if (f.value != Field::sigma) throw std::runtime_error("cells." + key + ": missing");
+    }
+    if (!c.contains("sigma")) {  // written by ep1d; an external code may leave it to s_xx - p
+      p[Field::sigma].resize(std::min(p[Field::s_xx].size(), p[Field::p].size()));
+      for (std::size_t i = 0; i < p[Field::sigma].size(); ++i) p[Field::sigma][i] = p[Field::s_xx][i] - p[Field::p][i];
+    }
+    if (p.dx.size() != n) throw std::runtime_error("cells.dx: " + std::to_string(p.dx.size()) + " values for " + std::to_string(n) + " cells");
+    for (const auto& f : kFields) {
+      const auto& v = p[f.value];
+      if (v.size() != n)
+        throw std::runtime_error("cells." + std::string(f.name) + ": " + std::to_string(v.size()) + " values for " + std::to_string(n) + " cells");
+      for (double x : v)
+        if (!std::isfinite(x)) throw std::runtime_error("cells." + std::string(f.name) + ": a non-finite value");
+    }
+    // Materials are written by name (ep1d run) or by index (one material when absent): names map to
+    // indices in order of appearance.
+    if (c.contains("material")) {
+      std::vector<std::string> names;
+      for (const auto& m : c.at("material")) {
+        if (m.is_number()) {
+          p.material.push_back(m.get<std::uint32_t>());
+          continue;
+        }
+        const std::string name = m.get<std::string>();
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) it = names.insert(names.end(), name);
+        p.material.push_back(static_cast<std::uint32_t>(it - names.begin()));
       }
-      const std::string name = m.get<std::string>();
-      auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) it = names.insert(names.end(), name);
-      p.material.push_back(static_cast<std::uint32_t>(it - names.begin()));
+      if (p.material.size() != n) throw std::runtime_error("cells.material: " + std::to_string(p.material.size()) + " entries for " + std::to_string(n) + " cells");
+    } else {
+      p.material.assign(n, 0);
     }
   } catch (const std::exception& e) {
     throw InputError(what, std::string("not an ep1d run output: ") + e.what());

@@ -72,27 +72,7 @@ StudyResult run_study(const StudySpec& spec) {
   const double length = base.layers.back().x1 - base.layers.front().x0;
   for (std::size_t n : spec.cells) out.h.push_back(length / static_cast<double>(n));
 
-  // The runs: every level, plus the fine mesh when that is the reference.
-  std::vector<scheme::RunResult> runs(spec.cells.size() + (spec.reference == ReferenceKind::fine_mesh ? 1 : 0));
-  std::vector<std::function<void()>> jobs;
-  std::vector<std::size_t> sizes = spec.cells;
-  if (spec.reference == ReferenceKind::fine_mesh) {
-    if (spec.reference_cells <= spec.cells.back())
-      throw InputError("--reference-cells", "the reference mesh must be finer than the finest level");
-    sizes.push_back(spec.reference_cells);
-  }
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    jobs.emplace_back([&, k] {
-      scheme::Scene s = base;
-      scheme::scale_cells(s, sizes[k]);
-      runs[k] = scheme::run(s);
-    });
-  }
-  // Largest first, so the long run does not start last.
-  std::reverse(jobs.begin(), jobs.end());
-  run_parallel(jobs, spec.threads);
-  out.options = io::to_json(runs.front().options);
-
+  // The reference first: a scene without one is bad input before any run.
   std::optional<ExactReference> exact;
   std::optional<Profile> stored;
   switch (spec.reference) {
@@ -108,6 +88,37 @@ StudyResult run_study(const StudySpec& spec) {
       out.reference_detail = spec.reference_file;
       break;
   }
+  // The runs: every level, plus the fine mesh when that is the reference.
+  std::vector<std::size_t> sizes = spec.cells;
+  if (spec.reference == ReferenceKind::fine_mesh) {
+    if (spec.reference_cells <= spec.cells.back())
+      throw InputError("--reference-cells", "the reference mesh must be finer than the finest level");
+    sizes.push_back(spec.reference_cells);
+  }
+  const LevelRunner builtin = [](const scheme::Scene& s, std::size_t) {
+    const scheme::RunResult r = scheme::run(s);
+    return LevelRun{profile_of(r), r.t, r.wall_s, r.ns_per_cell_step(), io::to_json(r.options)};
+  };
+  const LevelRunner& runner = spec.runner ? spec.runner : builtin;
+  std::vector<LevelRun> runs(sizes.size());
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    jobs.emplace_back([&, k] {
+      scheme::Scene s = base;
+      scheme::scale_cells(s, sizes[k]);
+      runs[k] = runner(s, sizes[k]);
+    });
+  }
+  // Largest first, so the long run does not start last.
+  std::reverse(jobs.begin(), jobs.end());
+  run_parallel(jobs, spec.threads);
+  out.options = runs.front().options;
+  // The initial mass, where the layers are uniform (a smooth scene's mass check needs a quadrature
+  // of its own; its error is then not reported).
+  double initial_mass = 0.0;
+  for (const auto& l : base.layers)
+    initial_mass += l.initial.is_constant() ? l.initial.at(l.x0).rho * (l.x1 - l.x0) : std::nan("");
+
   std::vector<PlateauRegion> regions;
   PlateauScales scales;
   if (exact) {
@@ -117,11 +128,11 @@ StudyResult run_study(const StudySpec& spec) {
   }
   const double rho0 = rho0_of(base);
   for (std::size_t k = 0; k < spec.cells.size(); ++k) {
-    const Profile prof = profile_of(runs[k]);
+    const Profile& prof = runs[k].profile;
     Profile ref;
     if (exact) ref = sample_exact(*exact, prof, runs[k].t);
     else if (stored) ref = project_in_mass(*stored, prof);
-    else ref = project_in_mass(profile_of(runs.back()), prof);
+    else ref = project_in_mass(runs.back().profile, prof);
     for (const auto& f : kFields) {
       const auto& q = prof[f.value];
       const auto& r = ref[f.value];
@@ -139,7 +150,10 @@ StudyResult run_study(const StudySpec& spec) {
     }
     for (auto& p : out.plateaus) p.levels.push_back(measure_plateau(p.region, scales, *exact, prof, runs[k].t));
     out.wall_s.push_back(runs[k].wall_s);
-    out.ns_per_cell_step.push_back(runs[k].ns_per_cell_step());
+    out.ns_per_cell_step.push_back(runs[k].ns_per_cell_step);
+    double mass = 0.0;
+    for (double m : prof.mass) mass += m;
+    out.mass_error.push_back((mass - initial_mass) / initial_mass);
   }
   return out;
 }
@@ -199,6 +213,7 @@ io::OrderedJson to_json(const StudyResult& r) {
     j["plateaus"] = plateaus;
   }
   j["timing"] = {{"wall_s", r.wall_s}, {"ns_per_cell_step", r.ns_per_cell_step}};
+  j["mass_error"] = r.mass_error;
   // JSON has no NaN: replace non-finite orders by null.
   std::function<void(io::OrderedJson&)> clean = [&](io::OrderedJson& x) {
     if (x.is_number_float() && !std::isfinite(x.get<double>())) x = nullptr;
@@ -227,6 +242,10 @@ std::string to_markdown(const StudyResult& r) {
          << (k ? fixed(o1[k - 1]) : "—") << " | " << sci(l2[k]) << " | " << (k ? fixed(o2[k - 1]) : "—") << " | "
          << sci(linf[k]) << " | " << (k ? fixed(oi[k - 1]) : "—") << " |\n";
     }
+  }
+  if (std::all_of(r.mass_error.begin(), r.mass_error.end(), [](double m) { return std::isfinite(m); })) {
+    md << "\nMass (total of the output against the initial layers', relative):";
+    for (std::size_t k = 0; k < r.cells.size(); ++k) md << " N = " << r.cells[k] << ": " << sci(r.mass_error[k]) << (k + 1 < r.cells.size() ? ";" : ".\n");
   }
   if (!r.plateaus.empty())
     md << "\nPlateaus (every constant state of the exact solution; worst relative error of u, sigma, rho, s_xx "

@@ -3,6 +3,7 @@
 // the card it must get, ep1d itself as an external command, and bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +22,10 @@ using test::run_cli;
 
 const std::string kExample = fs::path(EP1D_SCENES_DIR).parent_path() / "examples" / "python-hll";
 const std::string kPythonCommand = "/usr/bin/python3 " + test::shell_quote(kExample + "/hll_riemann.py");
+const std::string kSchemeExample = fs::path(EP1D_SCENES_DIR).parent_path() / "examples" / "python-godunov";
+const std::string kSchemeCommand =
+    "/usr/bin/python3 " + test::shell_quote(kSchemeExample + "/godunov_scheme.py") + " {scene} {cells} {out}";
+const std::string kScenes = EP1D_SCENES_DIR;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("ep1d-verify-" + name + "-" + std::to_string(::getpid()));
@@ -108,6 +113,57 @@ TEST(CliVerify, Ep1dAsAnExternalCommandGetsTheBuiltinCard) {
   fs::remove_all(d);
 }
 
+TEST(CliVerify, ThePythonSchemeGetsTheCardItMust) {
+  // A first-order Lagrangian Godunov scheme (verification/examples/python-godunov): L1 orders ~0.5 on
+  // discontinuous solutions, as ep1d's own first-order scheme (the band 0.4 of its convergence
+  // tests; measured 0.50 .. 0.61 on the four Riemann scenes, N = 100 .. 1600), mass to round-off.
+  const fs::path d = temp_dir("scheme");
+  const CliResult r = run_cli({"verify", "scheme", "--command", kSchemeCommand, kScenes + "/impact-elastic.json",
+                               kScenes + "/impact-plastic.json", "--cells", "100,200,400", "--min-order", "0.4", "--threads",
+                               "2", "--out", (d / "card.json").string(), "--markdown", (d / "card.md").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto card = read(d / "card.json");
+  ASSERT_EQ(card.at("studies").size(), 2u);
+  for (const auto& st : card.at("studies")) {
+    for (const char* f : {"u", "sigma"}) {
+      const auto& l1 = st.at("fields").at(f).at("L1");
+      EXPECT_LT(l1[2].get<double>(), l1[0].get<double>()) << st.at("scene") << " " << f;
+      EXPECT_GE(st.at("fields").at(f).at("fit_order").get<double>(), 0.4) << st.at("scene") << " " << f;
+    }
+    for (const auto& m : st.at("mass_error")) EXPECT_LT(std::abs(m.get<double>()), 1e-13);  // a Lagrangian scheme keeps mass
+    EXPECT_GE(st.at("plateaus").size(), 4u);
+    EXPECT_TRUE(st.at("options").is_null());  // an external code's options are its own
+  }
+  // It is not a second-order scheme: asking for 0.9 fails.
+  const CliResult strict = run_cli({"verify", "scheme", "--command", kSchemeCommand, kScenes + "/impact-elastic.json",
+                                    "--cells", "100,200", "--min-order", "0.9"});
+  EXPECT_EQ(strict.exit_code, 1) << strict.out << strict.err;
+  EXPECT_NE(strict.out.find("below the minimum"), std::string::npos) << strict.out;
+  fs::remove_all(d);
+}
+
+TEST(CliVerify, ASchemeThatFailsIsReportedWithSceneAndResolution) {
+  const std::string scene = kScenes + "/impact-elastic.json";
+  struct Case {
+    std::string command, needle;
+  };
+  const Case cases[] = {
+      // (levels run finest first: the message names the first level to fail)
+      {"exit 3; : {scene} {cells} {out}", ": the command ended with exit status 3"},
+      {"true {scene} {cells} {out}", "the command wrote no"},
+      {R"(echo '{"cells": {"x": [0], "dx": [1, 2], "rho": [1], "u": [0], "p": [0], "s_xx": [0]}}' > {out}; : {scene} {cells})",
+       "cells.dx: 2 values for 1 cells"},
+      {"echo broken > {out}; : {scene} {cells}", "malformed JSON"},
+      {"sleep 30; : {scene} {cells} {out}", "did not finish within"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run_cli({"verify", "scheme", "--command", c.command, scene, "--cells", "100,200", "--timeout", "1"});
+    EXPECT_EQ(r.exit_code, 1) << c.command << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find(c.needle), std::string::npos) << c.command << "\n" << r.out;
+    EXPECT_NE(r.out.find("the code failed on a scene"), std::string::npos) << r.out;
+  }
+}
+
 TEST(CliVerify, BadInputIsExitTwoAndWritesNothing) {
   const fs::path d = temp_dir("bad");
   const std::string out = (d / "card.json").string();
@@ -123,7 +179,11 @@ TEST(CliVerify, BadInputIsExitTwoAndWritesNothing) {
       {{"verify", "riemann", "--solver", "mhllcep", "--scale", "-1", "--out", out}, "--scale"},
       {{"verify", "riemann", "--command", "cat", "--wave-speeds", "paper", "--out", out}, "--wave-speeds"},
       {{"verify", "riemann", "--command", "cat", "--capabilities", (d / "missing.json").string(), "--out", out}, "missing.json"},
-      {{"verify", "scheme", "--solver", "mhllcep"}, "riemann"},
+      {{"verify", "scheme", "--solver", "mhllcep"}, "--solver"},
+      {{"verify", "scheme", "--command", "x {scene} {cells}", kScenes + "/piston.json", "--out", out}, "{out}"},
+      {{"verify", "scheme", "--command", "x {scene} {cells} {out}", "--out", out}, "at least one"},
+      {{"verify", "scheme", "--command", "x {scene} {cells} {out}", kScenes + "/accuracy.json", "--out", out}, "periodic"},
+      {{"verify", "rieman", "--solver", "mhllcep"}, "did you mean \"riemann\""},
   };
   for (const Case& c : cases) {
     const CliResult r = run_cli(c.args);

@@ -58,7 +58,8 @@ struct Profile {
 };
 
 [[nodiscard]] Profile profile_of(const scheme::RunResult& r);
-/// From an `ep1d run` output document (cells.x, dx, rho, u, p, s_xx, sigma); mass = rho dx.
+/// From an `ep1d run` output document (cells.x, dx, rho, u, p, s_xx [, sigma, material]; sigma
+/// defaults to s_xx - p, material to one; arrays of one length, finite); mass = rho dx.
 [[nodiscard]] Profile profile_of(const io::Json& run_output, const std::string& what);
 
 /// The wave system of a Riemann-type scene.

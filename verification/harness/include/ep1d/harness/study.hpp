@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "ep1d/harness/plateau.hpp"
 #include "ep1d/harness/reference.hpp"
 #include "ep1d/io/json_reader.hpp"
+#include "ep1d/scheme/scene.hpp"
 
 namespace ep1d::harness {
 
@@ -40,6 +42,17 @@ inline constexpr std::array<Choice<Normalisation>, 2> kNormalisations{{
 constexpr std::span<const Choice<Normalisation>> choices(Normalisation) noexcept { return kNormalisations; }
 constexpr std::string_view choice_kind(Normalisation) noexcept { return "normalisation"; }
 
+/// One level of a study as it ran: the built-in scheme's run, or an external code's output.
+struct LevelRun {
+  Profile profile;
+  double t = 0.0;                 ///< the time of the output
+  double wall_s = 0.0;
+  double ns_per_cell_step = 0.0;  ///< 0 when unknown (an external code does not report its steps)
+  io::OrderedJson options;        ///< the scheme options recorded with it (null for an external code)
+};
+/// Runs one level: the scene as loaded at that resolution (its layers' cell counts scaled), and N.
+using LevelRunner = std::function<LevelRun(const scheme::Scene& scene, std::size_t cells)>;
+
 struct StudySpec {
   std::string scene_file;
   std::vector<std::string> sets;      ///< --set overrides applied to the scene
@@ -50,6 +63,7 @@ struct StudySpec {
   std::optional<Normalisation> normalisation;  ///< empty: the scene's default (see above)
   unsigned threads = 2;               ///< independent runs in parallel
   std::optional<io::Json> scene_json;  ///< an in-memory scene document (a family member) instead of scene_file
+  LevelRunner runner;                 ///< empty: the built-in scheme (scheme::run with the scene's options)
 };
 
 struct FieldErrors {
@@ -69,6 +83,7 @@ struct StudyResult {
   std::vector<PlateauStudy> plateaus;  ///< exact reference only: every constant state (harness/plateau.hpp)
   std::vector<double> wall_s;   ///< per level
   std::vector<double> ns_per_cell_step;
+  std::vector<double> mass_error;  ///< per level: (total mass of the output - initial mass) / initial mass
 };
 
 [[nodiscard]] StudyResult run_study(const StudySpec& spec);
