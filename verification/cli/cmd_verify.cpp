@@ -2,6 +2,7 @@
 // speaks the Riemann protocol (ep1d/harness/riemann_protocol.hpp, README "Verifying your solver").
 // Prints one line per check; --markdown / --out write the report card. Exit 1 when a check the
 // solver claims does not pass.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -24,13 +25,13 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 15> kOptions{{
+constexpr std::array<OptionSpec, 17> kOptions{{
     {.name = "solver", .value = "NAME", .help = "a built-in Riemann solver (ep1d list); claims: what ep1d list says it satisfies",
      .forms = "riemann", .group = "subject"},
     {.name = "command", .value = "\"CMD ARGS\"",
      .help = "riemann: an external solver, problem lines on stdin, one answer line per problem on stdout; scheme: "
              "the code to run, with {scene}, {cells} and {out} in its arguments",
-     .group = "subject"},
+     .forms = "riemann scheme", .group = "subject"},
     {.name = "wave-speeds", .value = "NAME", .help = "the built-in solver's wave-speed strategy (default: paper)",
      .forms = "riemann", .inside = "solver"},
     {.name = "claims", .value = "CHECK,...", .help = "the checks the solver claims (default: none for a command)",
@@ -38,23 +39,31 @@ constexpr std::array<OptionSpec, 15> kOptions{{
     {.name = "capabilities", .value = "FILE", .help = "JSON {\"solver\": NAME, \"claims\": [CHECK, ...]}", .forms = "riemann",
      .group = "claims"},
     {.name = "checks", .value = "CHECK,...", .help = "run only these checks (default: all)", .forms = "riemann"},
-    {.name = "seed", .value = "N", .help = "seed of the problem generators (default 20190601)", .forms = "riemann"},
+    {.name = "solvers", .value = "NAME[/SPEEDS],...",
+     .help = "built-in solvers, each with a wave-speed strategy (default: every solver with paper speeds, and "
+             "mhllcep with plastic-aware and exact-shock speeds; none when --external is given)",
+     .forms = "league"},
+    {.name = "external", .value = "LABEL=CMD", .help = "an external solver speaking the Riemann protocol", .repeatable = true,
+     .forms = "league"},
+    {.name = "seed", .value = "N", .help = "seed of the problem generators (default 20190601)", .forms = "riemann league"},
     {.name = "scale", .value = "X", .help = "multiply every check's problem count (default 1; 0.1 for a quick look)",
-     .forms = "riemann"},
+     .forms = "riemann league"},
     {.name = "cells", .value = "N,...", .help = "the ladder, coarse to fine (default 100,200,400,800)", .forms = "scheme"},
     {.name = "min-order", .value = "X",
      .help = "exit 1 when the fitted L1 order of u or sigma on a scene is below X (default: report only)", .forms = "scheme"},
     {.name = "threads", .value = "N", .help = "runs in parallel (default 1)", .forms = "scheme"},
     {.name = "work-dir", .value = "DIR", .help = "where the scene and output files go (default: a temporary folder, removed)",
      .forms = "scheme"},
-    {.name = "timeout", .value = "SECONDS", .help = "riemann: per check's batch (default 60); scheme: per run (default 600)"},
+    {.name = "timeout", .value = "SECONDS",
+     .help = "riemann, league: per check's batch of a command (default 60); scheme: per run (default 600)"},
     {.name = "out", .value = "FILE", .help = "the report card as JSON (written atomically)"},
     {.name = "markdown", .value = "FILE", .help = "the report card as Markdown (written atomically)"},
 }};
 
-constexpr std::array<UsageForm, 2> kForms{{{.name = "riemann", .subcommand = true},
+constexpr std::array<UsageForm, 3> kForms{{{.name = "riemann", .subcommand = true},
                                            {.name = "scheme", .subcommand = true, .operands = "SCENE.json...",
-                                            .max_operands = kManyOperands}}};
+                                            .max_operands = kManyOperands},
+                                           {.name = "league", .subcommand = true}}};
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> v;
@@ -223,9 +232,61 @@ int run_scheme(const Args& args) {
   return kExitOk;
 }
 
+int run_league(const Args& args) {
+  harness::VerifyOptions base;
+  if (const auto s = args.value("seed")) base.seed = parse_count(*s, "--seed");
+  if (const auto s = args.value("scale")) base.problems_scale = parse_positive(*s, "--scale");
+  const double timeout = args.value("timeout") ? parse_positive(*args.value("timeout"), "--timeout") : 60.0;
+  struct Entry {
+    std::unique_ptr<harness::RiemannSubject> subject;
+    std::vector<std::string> claims;
+    std::string label;  ///< empty: the subject's name
+  };
+  std::vector<Entry> entries;
+  const auto add_builtin = [&](RiemannSolverKind k, WaveSpeeds w) {
+    entries.push_back({harness::builtin_subject(k, w), harness::builtin_claims(k, w), {}});
+  };
+  if (const auto list = args.value("solvers")) {
+    for (const std::string& item : split(*list)) {
+      const auto slash = item.find('/');
+      const auto k = parse_choice<RiemannSolverKind>(item.substr(0, slash), "--solvers");
+      const auto w = slash == std::string::npos ? WaveSpeeds::paper : parse_choice<WaveSpeeds>(item.substr(slash + 1), "--solvers");
+      add_builtin(k, w);
+    }
+  } else if (args.values("external").empty()) {
+    for (const auto& c : choices(RiemannSolverKind{})) add_builtin(c.value, WaveSpeeds::paper);
+    add_builtin(RiemannSolverKind::mhllcep, WaveSpeeds::plastic_aware);
+    add_builtin(RiemannSolverKind::mhllcep, WaveSpeeds::exact_shock);
+  }
+  for (const std::string& e : args.values("external")) {
+    const auto eq = e.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == e.size())
+      throw InputError("--external", "expected LABEL=CMD, got \"" + e + "\"");
+    entries.push_back({harness::command_subject(e.substr(eq + 1), timeout), {}, e.substr(0, eq) + " (external)"});
+  }
+  std::vector<harness::RiemannCard> cards;
+  std::cout << "ep1d verify league:\n";
+  for (Entry& en : entries) {
+    harness::VerifyOptions o = base;
+    o.claims = en.claims;
+    cards.push_back(harness::verify_riemann(*en.subject, o));
+    if (!en.label.empty()) cards.back().solver = en.label;
+    std::size_t held = 0;
+    for (const auto& r : cards.back().checks) held += r.passed();
+    std::cout << "  " << cards.back().solver << ": holds " << held << " of " << cards.back().checks.size()
+              << (cards.back().broken() ? ", a claimed check FAILS" : "") << "\n";
+  }
+  if (const auto f = args.value("out")) io::write_file_atomic(*f, harness::league_json(cards).dump(1) + "\n");
+  if (const auto f = args.value("markdown")) io::write_file_atomic(*f, harness::league_markdown(cards));
+  else std::cout << "\n" << harness::league_markdown(cards);
+  const bool broken = std::any_of(cards.begin(), cards.end(), [](const auto& c) { return c.broken(); });
+  return broken ? kExitCheckFailed : kExitOk;
+}
+
 int run(std::span<const std::string> argv) {
   const Args args(argv, kVerifyCommand);
   if (args.subcommand() == "scheme") return run_scheme(args);
+  if (args.subcommand() == "league") return run_league(args);
   return run_riemann(args);
 }
 

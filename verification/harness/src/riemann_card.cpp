@@ -67,6 +67,7 @@ io::OrderedJson to_json(const RiemannCard& card) {
   io::OrderedJson acc = io::OrderedJson::array();
   for (const ClassAccuracy& a : card.accuracy)
     acc.push_back({{"class", name_of(a.problem_class)},
+                   {"label", a.label},
                    {"problems", a.problems},
                    {"compared", a.compared},
                    {"bad_answers", a.bad_answers},
@@ -104,9 +105,58 @@ std::string to_markdown(const RiemannCard& card) {
         "u: |u* − u*_exact| / (|u_L − u_R| + |σ_L − σ_R| / min(ρc), at least 1 mm/s); σ: the larger side's |σ* − σ*_exact| / max(|σ*_exact|, |σ_L − σ_R| + 1 Pa).\n\n"
         "| class | problems | compared | bad answers | u median | u max | σ median | σ max |\n|---|---|---|---|---|---|---|---|\n";
   for (const ClassAccuracy& a : card.accuracy)
-    md << "| " << name_of(a.problem_class) << " | " << a.problems << " | " << a.compared << " | " << a.bad_answers << " | "
+    md << "| " << a.label << " | " << a.problems << " | " << a.compared << " | " << a.bad_answers << " | "
        << sci(a.u_median) << " | " << sci(a.u_max) << " | " << sci(a.sigma_median) << " | " << sci(a.sigma_max) << " |\n";
   md << "\nCost: " << sci(card.seconds_per_problem * 1e6) << " µs per problem (wall time of the subject, protocol included).\n";
+  return md.str();
+}
+
+io::OrderedJson league_json(std::span<const RiemannCard> cards) {
+  io::OrderedJson a = io::OrderedJson::array();
+  for (const RiemannCard& c : cards) a.push_back(to_json(c));
+  return io::OrderedJson{{"league", a}, {"provenance", to_json(provenance())}};
+}
+
+std::string league_markdown(std::span<const RiemannCard> cards) {
+  std::ostringstream md;
+  md << "# Riemann solvers side by side\n\n"
+        "Every solver on the same seeded problems (`ep1d verify riemann`, README \"Verifying your solver\"). "
+        "*Holds*: the checks it passes; a check it claims and fails is in **bold**. The error columns are the "
+        "median relative error of σ* against the exact solver (σ* of the worse side; relative to "
+        "max(|σ*_exact|, |σ_L − σ_R|)), by problem class and, for impacts, by closing speed; the cost is the wall "
+        "time per problem through the protocol (one process, JSON lines).\n\n";
+  if (cards.empty()) return md.str();
+  md << "| solver | holds | fails |";
+  for (const auto& a : cards.front().accuracy) md << " σ* " << cell(a.label) << " |";
+  md << " µs per problem |\n|---|---:|---|";
+  for (std::size_t k = 0; k < cards.front().accuracy.size(); ++k) md << "---:|";
+  md << "---:|\n";
+  for (const RiemannCard& c : cards) {
+    std::size_t held = 0;
+    std::string fails;
+    for (const CheckResult& r : c.checks) {
+      if (r.passed()) {
+        ++held;
+        continue;
+      }
+      if (!fails.empty()) fails += ", ";
+      fails += r.claimed ? "**" + r.check + "**" : r.check;
+    }
+    md << "| " << cell(c.solver) << " | " << held << " / " << c.checks.size() << " | " << (fails.empty() ? "–" : fails) << " |";
+    for (const auto& a : c.accuracy) md << " " << (a.compared ? sci(a.sigma_median) : "–") << " |";
+    md << " " << sci(c.seconds_per_problem * 1e6) << " |\n";
+  }
+  md << "\nThe velocity error (|u* − u*_exact| over the velocity change the problem can drive), median:\n\n"
+     << "| solver |";
+  for (const auto& a : cards.front().accuracy) md << " u* " << cell(a.label) << " |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < cards.front().accuracy.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const RiemannCard& c : cards) {
+    md << "| " << cell(c.solver) << " |";
+    for (const auto& a : c.accuracy) md << " " << (a.compared ? sci(a.u_median) : "–") << " |";
+    md << "\n";
+  }
   return md.str();
 }
 

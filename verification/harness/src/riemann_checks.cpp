@@ -856,22 +856,55 @@ RiemannCard verify_riemann(RiemannSubject& subject, const VerifyOptions& o) {
     r.claimed = claimed;
     card.checks.push_back(std::move(r));
   }
-  // Accuracy against the exact solver, by class.
+  // Accuracy against the exact solver, by class, and the impacts again by closing speed.
+  struct Sample {
+    double u, sigma;
+    std::string problem;
+  };
+  const auto row = [](std::string label, ProblemClass pc, std::size_t posed, std::size_t bad, std::vector<Sample> v) {
+    ClassAccuracy acc;
+    acc.label = std::move(label);
+    acc.problem_class = pc;
+    acc.problems = posed;
+    acc.bad_answers = bad;
+    acc.compared = v.size();
+    if (v.empty()) return acc;
+    const auto median = [&](double Sample::*f) {
+      std::vector<double> x;
+      for (const auto& s : v) x.push_back(s.*f);
+      std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
+      return x[x.size() / 2];
+    };
+    acc.u_median = median(&Sample::u);
+    acc.sigma_median = median(&Sample::sigma);
+    for (const auto& s : v) {
+      acc.u_max = std::fmax(acc.u_max, s.u);
+      if (s.sigma >= acc.sigma_max) {
+        acc.sigma_max = s.sigma;
+        acc.worst_problem = s.problem;
+      }
+    }
+    return acc;
+  };
+  constexpr double kSpeedBins[] = {50.0, 300.0, 800.0, 1500.0};  // the impact class's closing speeds, m/s
   std::uint64_t ci = 0;
   for (ProblemClass pc : kProblemClasses) {
     const std::vector<RiemannProblem> ps = class_problems(pc, o.seed + 77 + 1000 * ++ci, o.accuracy_problems);
     std::vector<RiemannAnswer> answers;
     seconds += timed_solve(subject, ps, answers);
     answered += ps.size();
-    ClassAccuracy acc;
-    acc.problem_class = pc;
-    acc.problems = ps.size();
-    std::vector<double> eu, es;
-    double worst = -1.0;
+    std::vector<Sample> all;
+    std::vector<std::vector<Sample>> bins(std::size(kSpeedBins) - 1);
+    std::vector<std::size_t> posed_in(bins.size()), bad_in(bins.size());
+    std::size_t bad = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const RiemannProblem& p = ps[i];
+      std::size_t bin = 0;
+      while (bin + 1 < bins.size() && p.left.u - p.right.u >= kSpeedBins[bin + 1]) ++bin;
+      ++posed_in[bin];
       if (!answers[i].ok()) {
-        ++acc.bad_answers;
+        ++bad;
+        ++bad_in[bin];
         continue;
       }
       try {
@@ -879,29 +912,17 @@ RiemannCard verify_riemann(RiemannSubject& subject, const VerifyOptions& o) {
         const double du = std::abs(answers[i].u_star - x.u_star) / velocity_jump(p);
         const double scale = std::fmax(std::abs(x.sigma_star), std::abs(p.left.sigma() - p.right.sigma()) + 1.0);
         const double ds = std::fmax(std::abs(answers[i].sigma_star - x.sigma_star), std::abs(answers[i].sigma_right() - x.sigma_star)) / scale;
-        eu.push_back(du);
-        es.push_back(ds);
-        if (ds > worst) {
-          worst = ds;
-          acc.worst_problem = p.id + " (" + p.describe() + ")";
-        }
+        all.push_back({du, ds, p.id + " (" + p.describe() + ")"});
+        bins[bin].push_back(all.back());
       } catch (const PhysicsError&) {
         // no exact reference (cavitation): not compared
       }
     }
-    acc.compared = eu.size();
-    const auto median = [](std::vector<double> v) {
-      if (v.empty()) return 0.0;
-      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-      return v[v.size() / 2];
-    };
-    if (!eu.empty()) {
-      acc.u_median = median(eu);
-      acc.u_max = *std::max_element(eu.begin(), eu.end());
-      acc.sigma_median = median(es);
-      acc.sigma_max = *std::max_element(es.begin(), es.end());
-    }
-    card.accuracy.push_back(std::move(acc));
+    card.accuracy.push_back(row(std::string(name_of(pc)), pc, ps.size(), bad, all));
+    if (pc == ProblemClass::impact)
+      for (std::size_t b = 0; b < bins.size(); ++b)
+        card.accuracy.push_back(row("impact " + std::to_string(int(kSpeedBins[b])) + "–" + std::to_string(int(kSpeedBins[b + 1])) + " m/s",
+                                    pc, posed_in[b], bad_in[b], bins[b]));
   }
   card.seconds_per_problem = answered ? seconds / double(answered) : 0.0;
   return card;

@@ -55,7 +55,7 @@ TEST(CliVerify, BuiltinSolverWritesItsCardAndPassesItsClaims) {
   const auto card = read(d / "card.json");
   EXPECT_FALSE(card.at("broken").get<bool>());
   EXPECT_EQ(card.at("checks").size(), 12u);
-  EXPECT_EQ(card.at("accuracy").size(), 7u);
+  EXPECT_EQ(card.at("accuracy").size(), 10u);  // seven classes, and the impacts in three speed ranges
   EXPECT_TRUE(card.contains("provenance"));
   const auto v = verdicts(card);
   EXPECT_EQ(v.at("stress-continuity"), std::make_pair(true, true));
@@ -162,6 +162,27 @@ TEST(CliVerify, ASchemeThatFailsIsReportedWithSceneAndResolution) {
     EXPECT_NE(r.out.find(c.needle), std::string::npos) << c.command << "\n" << r.out;
     EXPECT_NE(r.out.find("the code failed on a scene"), std::string::npos) << r.out;
   }
+}
+
+TEST(CliVerify, TheLeagueTablePutsBuiltinAndExternalSolversSideBySide) {
+  const fs::path d = temp_dir("league");
+  const CliResult r = run_cli({"verify", "league", "--solvers", "mhllcep,hllce/plastic-aware", "--external",
+                               "python-hll=" + kPythonCommand, "--scale", "0.1", "--out", (d / "league.json").string(),
+                               "--markdown", (d / "league.md").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;  // no claim of any of them fails
+  const auto j = read(d / "league.json");
+  ASSERT_EQ(j.at("league").size(), 3u);
+  EXPECT_EQ(j["league"][1]["solver"], "hllce (plastic-aware)");
+  EXPECT_EQ(j["league"][2]["solver"], "python-hll (external)");
+  std::ifstream md(d / "league.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("| hllce (plastic-aware) | 10 / 12 | stress-continuity, exact-shock-only |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| python-hll (external) |"), std::string::npos) << text;
+  EXPECT_NE(text.find("σ* impact 800–1500 m/s"), std::string::npos) << text;
+  fs::remove_all(d);
+  const CliResult bad = run_cli({"verify", "league", "--external", "no-command-here"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expected LABEL=CMD"), std::string::npos) << bad.err;
 }
 
 TEST(CliVerify, BadInputIsExitTwoAndWritesNothing) {

@@ -132,9 +132,11 @@ struct Check {
 /// The checks a built-in solver claims with a wave-speed strategy (what ep1d list says it satisfies).
 [[nodiscard]] std::vector<std::string> builtin_claims(RiemannSolverKind solver, WaveSpeeds wave_speeds);
 
-/// Accuracy against the exact solver, by problem class (reported, not a pass/fail check).
+/// Accuracy against the exact solver, by problem class and, for impacts, by closing speed
+/// (reported, not a pass/fail check).
 struct ClassAccuracy {
-  ProblemClass problem_class;
+  std::string label;  ///< the class's name, or "impact 300–800 m/s"
+  ProblemClass problem_class = ProblemClass::elastic;
   std::size_t problems = 0, compared = 0;  ///< posed; answered and solvable by the exact solver
   std::size_t bad_answers = 0;
   double u_median = 0, u_max = 0;          ///< |u* - u*_exact| / (|du| + |dsigma| / min(rho c), >= 1 mm/s)

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -57,5 +58,11 @@ namespace ep1d::harness {
 /// then the error against the exact solver by problem class and the cost per problem.
 [[nodiscard]] io::OrderedJson to_json(const RiemannCard& card);
 [[nodiscard]] std::string to_markdown(const RiemannCard& card);
+
+/// Several solvers' cards side by side (the league table): per solver the checks it holds and
+/// fails, its sigma* error against the exact solver (median) by problem class and impact speed,
+/// and its cost per problem.
+[[nodiscard]] io::OrderedJson league_json(std::span<const RiemannCard> cards);
+[[nodiscard]] std::string league_markdown(std::span<const RiemannCard> cards);
 
 }  // namespace ep1d::harness
