@@ -41,7 +41,7 @@ constexpr std::array<OptionSpec, 17> kOptions{{
     {.name = "checks", .value = "CHECK,...", .help = "run only these checks (default: all)", .forms = "riemann"},
     {.name = "solvers", .value = "NAME[/SPEEDS],...",
      .help = "built-in solvers, each with a wave-speed strategy (default: every solver with paper speeds, and "
-             "mhllcep with plastic-aware and exact-shock speeds; none when --external is given)",
+             "mhllcep with the other strategies; none when --external is given)",
      .forms = "league"},
     {.name = "external", .value = "LABEL=CMD", .help = "an external solver speaking the Riemann protocol", .repeatable = true,
      .forms = "league"},
@@ -254,9 +254,7 @@ int run_league(const Args& args) {
       add_builtin(k, w);
     }
   } else if (args.values("external").empty()) {
-    for (const auto& c : choices(RiemannSolverKind{})) add_builtin(c.value, WaveSpeeds::paper);
-    add_builtin(RiemannSolverKind::mhllcep, WaveSpeeds::plastic_aware);
-    add_builtin(RiemannSolverKind::mhllcep, WaveSpeeds::exact_shock);
+    for (const auto& c : harness::league_builtins()) add_builtin(c.solver, c.wave_speeds);
   }
   for (const std::string& e : args.values("external")) {
     const auto eq = e.find('=');

@@ -1,5 +1,7 @@
 // The verification campaign (harness/report.hpp).
 #include "ep1d/harness/report.hpp"
+#include "ep1d/harness/riemann_checks.hpp"
+#include "ep1d/harness/riemann_protocol.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -583,7 +585,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
                            {"fields", {"rho", "u", "p", "s_xx", "sigma"}}, {"runs", io::OrderedJson::array()}};
       plot["runs"].push_back(profile_json(profile_of(rm), "MHLLCEP"));
       plot["runs"].push_back(profile_json(profile_of(rh), "HLLCE"));
-      const scheme::Scene sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string()});
+      const scheme::Scene sc = io::load_scene(io::RunRequest{(fs::path(spec.scenes_dir) / (scene + ".json")).string(), {}, 0});
       const double length = sc.layers.back().x1 - sc.layers.front().x0;
       double zoom_center = 0.0;
       const CardReference& reference = card_of.at(scene)->ladder(card_of.at(scene)->report->ladder).reference;
@@ -752,6 +754,40 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   const std::string families_md = families_report(spec, stamp, data);
   write(out / "families.md", families_md);
 
+  // ---- riemann-league.md (harness/riemann_checks.hpp): every built-in solver and the worked
+  // external example through the Riemann protocol, side by side ----
+  progress("Riemann league (riemann-league.md)");
+  {
+    std::vector<RiemannCard> cards;
+    for (const SolverConfig& c : league_builtins()) {
+      VerifyOptions o;
+      o.claims = builtin_claims(c.solver, c.wave_speeds);
+      cards.push_back(verify_riemann(*builtin_subject(c.solver, c.wave_speeds), o));
+    }
+    const fs::path example = fs::path(spec.scenes_dir).parent_path() / "examples" / "python-hll";
+    if (fs::exists(example / "hll_riemann.py") && fs::exists("/usr/bin/python3")) {
+      VerifyOptions o;
+      const io::Json caps = io::read_json_file((example / "capabilities.json").string());
+      for (const auto& c : caps.at("claims")) o.claims.push_back(c.get<std::string>());
+      auto subject = command_subject("/usr/bin/python3 '" + (example / "hll_riemann.py").string() + "'", 120.0);
+      cards.push_back(verify_riemann(*subject, o));
+      cards.back().solver = "python-hll (external, verification/examples/python-hll)";
+    }
+    write(data / "riemann-league.json", league_json(cards).dump(1));
+    write(out / "riemann-league.md", league_markdown(cards).insert(std::string("# Riemann solvers side by side\n\n").size(), stamp));
+    for (const RiemannCard& c : cards)
+      if (c.broken()) headline.push_back("Riemann league: a claimed check FAILS for " + c.solver);
+    const auto impact_fast = [](const RiemannCard& c) {
+      for (const auto& a : c.accuracy)
+        if (a.label.find("800") != std::string::npos && a.label.find("1500") != std::string::npos) return a.sigma_median;
+      return 0.0;
+    };
+    std::string line = "Riemann league: median σ* error against exact on impacts of 800–1500 m/s:";
+    for (const RiemannCard& c : cards) line += " " + c.solver.substr(0, c.solver.find(" (external")) + " " + sci(impact_fast(c)) + ";";
+    line.back() = '.';
+    headline.push_back(line);
+  }
+
   // ---- index.md ----
   std::ostringstream index;
   index << "# ep1d verification report\n\n" << stamp
@@ -763,7 +799,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         << "| [stability.md](stability.md) | the hard scenes: outcome, min ρ, overshoot, error vs exact, conservation |\n"
         << "| [performance.md](performance.md) | ns per call and per cell-step, callgrind instructions, the authors' anchor |\n"
         << "| [families.md](families.md) | the scene families: plateau errors, yield deficits and orders over material pair x"
-           " impact speed for the default, the paper's configuration and HLLCE |\n\n"
+           " impact speed for the default, the paper's configuration and HLLCE |\n"
+        << "| [riemann-league.md](riemann-league.md) | every Riemann solver (and the Python example, through the protocol):"
+           " invariants held, σ* and u* errors against exact by problem class and impact speed, cost |\n\n"
         << "## Headline figures\n\n";
   for (const auto& h : headline) index << "- " << h << "\n";
   index << "\nThe test suite (`ctest --preset release`) is the pass/fail record; this report shows the figures.\n";

@@ -729,19 +729,6 @@ double velocity_jump(const RiemannProblem& p) {
 }
 }  // namespace
 
-std::string_view name_of(ProblemClass c) noexcept {
-  switch (c) {
-    case ProblemClass::elastic: return "elastic";
-    case ProblemClass::at_yield: return "at-yield";
-    case ProblemClass::pre_stressed: return "pre-stressed";
-    case ProblemClass::impact: return "impact";
-    case ProblemClass::release: return "release";
-    case ProblemClass::multi_material: return "multi-material";
-    case ProblemClass::fluid: return "fluid";
-  }
-  return "?";
-}
-
 std::string RiemannProblem::describe() const {
   return left_material.name + state_text(left) + " | " + right_material.name + state_text(right);
 }
@@ -786,6 +773,14 @@ std::vector<std::string> builtin_claims(RiemannSolverKind solver, WaveSpeeds ws)
       // side's momentum relation holds (sigma*_K = sigma_K - A_K (u* - u_K), MODEL.md section 3 item 5).
       if (paper_family) c.push_back("fluid-hllc");
       break;
+    case RiemannSolverKind::hll:
+    case RiemannSolverKind::rusanov:
+      // One state between the two waves (MODEL.md 3.5, 3.6): u* and sigma* keep each side's momentum
+      // jump, but the star state is the fan's average, one density for both sides, so neither the mass
+      // jump across each wave nor the stress of each side's star state (its EOS at that density)
+      // holds; and without a plastic wave they are not exact on elastic-plastic shocks.
+      std::erase(c, std::string("rankine-hugoniot-mass"));
+      break;
     case RiemannSolverKind::exact:
       // Its waves are fans as well as shocks (no jump relation across a fan), and it is exact to its
       // root tolerance (exact::Tolerances, 1e-12 relative), not to round-off: equal states and the
@@ -795,6 +790,14 @@ std::vector<std::string> builtin_claims(RiemannSolverKind solver, WaveSpeeds ws)
       break;
   }
   return c;
+}
+
+std::vector<SolverConfig> league_builtins() {
+  std::vector<SolverConfig> v;
+  for (const auto& c : choices(RiemannSolverKind{})) v.push_back({c.value, WaveSpeeds::paper});
+  for (const auto& w : choices(WaveSpeeds{}))
+    if (w.value != WaveSpeeds::paper) v.push_back({RiemannSolverKind::mhllcep, w.value});
+  return v;
 }
 
 bool RiemannCard::broken() const noexcept {

@@ -12,6 +12,7 @@
 // is a bad answer: it fails every check it belongs to and is reported with its problem.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -22,6 +23,7 @@
 
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/options.hpp"
+#include "ep1d/core/registry.hpp"
 #include "ep1d/core/state.hpp"
 
 namespace ep1d::harness {
@@ -36,10 +38,20 @@ enum class ProblemClass {
   multi_material,  ///< two different metals under stress (the contact carries a stress-deviator jump)
   fluid,           ///< shear modulus and yield strength zero (ideal gas, stiffened gas, fluid metal)
 };
+inline constexpr std::array<Choice<ProblemClass>, 7> kProblemClassChoices{{
+    {"elastic", ProblemClass::elastic, "inside the yield surface, a small velocity jump: elastic waves only"},
+    {"at-yield", ProblemClass::at_yield, "one or both sides on the yield surface"},
+    {"pre-stressed", ProblemClass::pre_stressed, "GPa-level pressures and deviators inside the surface"},
+    {"impact", ProblemClass::impact, "a collision at 50 .. 1500 m/s"},
+    {"release", ProblemClass::release, "separating sides, above cavitation"},
+    {"multi-material", ProblemClass::multi_material, "two different metals under stress"},
+    {"fluid", ProblemClass::fluid, "gases, water and a fluid metal"},
+}};
+constexpr std::span<const Choice<ProblemClass>> choices(ProblemClass) noexcept { return kProblemClassChoices; }
+constexpr std::string_view choice_kind(ProblemClass) noexcept { return "problem class"; }
 inline constexpr ProblemClass kProblemClasses[] = {
     ProblemClass::elastic, ProblemClass::at_yield,       ProblemClass::pre_stressed, ProblemClass::impact,
     ProblemClass::release, ProblemClass::multi_material, ProblemClass::fluid};
-[[nodiscard]] std::string_view name_of(ProblemClass c) noexcept;
 
 /// One Riemann problem as posed to a solver under test. Materials are carried by value: the
 /// protocol writes them inline, so an external solver needs no table of names.
@@ -128,6 +140,14 @@ struct Check {
 [[nodiscard]] std::span<const Check> riemann_checks() noexcept;
 /// The check named `name`; throws InputError(path, "unknown check ...; did you mean ...") otherwise.
 [[nodiscard]] const Check& riemann_check(std::string_view name, const std::string& path = "check");
+
+/// The built-in configurations of the league table (ep1d verify league, reports/riemann-league.md):
+/// every solver with the paper's speeds, and MHLLCEP with the other strategies.
+struct SolverConfig {
+  RiemannSolverKind solver;
+  WaveSpeeds wave_speeds;
+};
+[[nodiscard]] std::vector<SolverConfig> league_builtins();
 
 /// The checks a built-in solver claims with a wave-speed strategy (what ep1d list says it satisfies).
 [[nodiscard]] std::vector<std::string> builtin_claims(RiemannSolverKind solver, WaveSpeeds wave_speeds);
