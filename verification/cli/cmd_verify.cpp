@@ -20,12 +20,13 @@
 #include "ep1d/harness/scheme_protocol.hpp"
 #include "ep1d/harness/study.hpp"
 #include "ep1d/harness/convergence.hpp"
+#include "ep1d/harness/families.hpp"
 #include "ep1d/io/json_reader.hpp"
 
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 17> kOptions{{
+constexpr std::array<OptionSpec, 20> kOptions{{
     {.name = "solver", .value = "NAME", .help = "a built-in Riemann solver (ep1d list); claims: what ep1d list says it satisfies",
      .forms = "riemann", .group = "subject"},
     {.name = "command", .value = "\"CMD ARGS\"",
@@ -49,6 +50,12 @@ constexpr std::array<OptionSpec, 17> kOptions{{
     {.name = "scale", .value = "X", .help = "multiply every check's problem count (default 1; 0.1 for a quick look)",
      .forms = "riemann league"},
     {.name = "cells", .value = "N,...", .help = "the ladder, coarse to fine (default 100,200,400,800)", .forms = "scheme"},
+    {.name = "family", .value = "FAMILY.json", .help = "also every member of a scene family (verification/families)",
+     .forms = "scheme"},
+    {.name = "member", .value = "PREFIX", .help = "only the family's members whose names start with PREFIX",
+     .repeatable = true, .forms = "scheme", .inside = "family"},
+    {.name = "sample", .value = "K", .help = "K members spread over the family (first, last, evenly between)",
+     .forms = "scheme", .inside = "family"},
     {.name = "min-order", .value = "X",
      .help = "exit 1 when the fitted L1 order of u or sigma on a scene is below X (default: report only)", .forms = "scheme"},
     {.name = "threads", .value = "N", .help = "runs in parallel (default 1)", .forms = "scheme"},
@@ -152,7 +159,34 @@ int run_scheme(const Args& args) {
   for (const char* key : {"{scene}", "{cells}", "{out}"})
     if (command->find(key) == std::string::npos)
       throw InputError("--command", std::string("the command does not contain ") + key + " (the scheme protocol: README.md)");
-  if (args.positional().empty()) throw InputError("SCENE", "give at least one Riemann-type scene (verification/scenes/*.json)");
+  if (args.positional().empty() && !args.value("family"))
+    throw InputError("SCENE", "give at least one Riemann-type scene (verification/scenes/*.json) or --family FAMILY.json");
+  if ((args.value("sample") || !args.values("member").empty()) && !args.value("family"))
+    throw InputError(args.value("sample") ? "--sample" : "--member", "only with --family");
+  // The scenes: files, then the family's members (documents generated in memory).
+  struct Target {
+    std::string label;  ///< the file, or the member's name
+    io::Json doc;
+  };
+  std::vector<Target> targets;
+  for (const std::string& f : args.positional()) {
+    try {
+      targets.push_back({f, io::read_json_file(f)});
+    } catch (const InputError& e) {
+      throw e.in_file(f);
+    }
+  }
+  if (const auto fam = args.value("family")) {
+    std::vector<harness::FamilyMember> members = harness::generate_family(harness::load_family(*fam));
+    const auto prefixes = args.values("member");
+    if (!prefixes.empty())
+      std::erase_if(members, [&](const harness::FamilyMember& m) {
+        return std::none_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return m.name.rfind(p, 0) == 0; });
+      });
+    if (const auto k = args.value("sample")) members = harness::sample_members(members, parse_count(*k, "--sample"));
+    if (members.empty()) throw InputError("--member", "no member of " + *fam + " starts with the given prefixes");
+    for (auto& m : members) targets.push_back({m.name, std::move(m.scene)});
+  }
   std::vector<std::size_t> cells{100, 200, 400, 800};
   if (const auto c = args.value("cells")) {
     cells.clear();
@@ -181,13 +215,15 @@ int run_scheme(const Args& args) {
   std::string md = "# Scheme report card: " + *command + "\n\n";
   bool below = false, failed = false;
   std::cout << "ep1d verify scheme: " << *command << "\n";
-  for (const std::string& scene : args.positional()) {
+  for (const Target& target : targets) {
+    const std::string& scene = target.label;
     harness::StudySpec spec;
     spec.scene_file = scene;
+    spec.scene_json = target.doc;
     spec.cells = cells;
     spec.reference = harness::ReferenceKind::exact;
     spec.threads = threads;
-    spec.runner = harness::command_level_runner(*command, io::read_json_file(scene), dir.string(), timeout);
+    spec.runner = harness::command_level_runner(*command, target.doc, dir.string(), timeout);
     harness::StudyResult r;
     try {
       r = harness::run_study(spec);

@@ -14,8 +14,8 @@ deviator s_xx; nodes move with the velocity of the acoustic (two-impedance) Riem
 their two cells,
     u* = (Z_L u_L + Z_R u_R + sigma_R - sigma_L) / (Z_L + Z_R),
     sigma* = (Z_R sigma_L + Z_L sigma_R + Z_L Z_R (u_R - u_L)) / (Z_L + Z_R),   Z = rho c,
-with sigma* = 0 at a free surface and u* imposed at a wall or piston (sigma* from the one-sided
-relation sigma* = sigma_K -+ Z_K (u* - u_K)). Forward Euler in time, CFL 0.5 on the elastic sound
+with sigma* = 0 at a free surface, u* imposed at a wall or piston (sigma* from the one-sided
+relation sigma* = sigma_K -+ Z_K (u* - u_K)), and the end cell's own (u, sigma) at a transmissive end. Forward Euler in time, CFL 0.5 on the elastic sound
 speed. The deviator follows the hypo-elastic path, s -= (4/3) mu ln(rho_new / rho_old) (compression
 makes it negative: sigma = s - p, tension positive), and is
 returned to the yield surface |s| <= 2 Y0 / 3 after each step.
@@ -101,6 +101,9 @@ def main(scene_file, cells, out_file):
             if b["type"] == "free":
                 us[k] = u[k] - sign * sigma[k] / z[k]
                 ss[k] = 0.0
+            elif b["type"] == "transmissive":  # the cell against its own copy
+                us[k] = u[k]
+                ss[k] = sigma[k]
             elif b["type"] in ("wall", "piston"):
                 us[k] = float(b.get("u", 0.0))
                 ss[k] = sigma[k] + sign * z[k] * (us[k] - u[k])

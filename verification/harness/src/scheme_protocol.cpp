@@ -3,6 +3,7 @@
 
 #include <signal.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -49,7 +50,9 @@ LevelRunner command_level_runner(std::string command, io::Json scene_doc, std::s
   return [command = std::move(command), doc = std::move(scene_doc), dir = std::move(work_dir), timeout](
              const scheme::Scene& scene, std::size_t cells) {
     namespace fs = std::filesystem;
-    const std::string stem = scene.name + "-" + std::to_string(cells);
+    std::string stem = scene.name + "-" + std::to_string(cells);  // a family member's name has slashes
+    for (char& ch : stem)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '.') ch = '_';
     const fs::path scene_file = fs::path(dir) / (stem + ".scene.json");
     const fs::path out_file = fs::path(dir) / (stem + ".out.json");
     fs::remove(out_file);

@@ -142,6 +142,29 @@ TEST(CliVerify, ThePythonSchemeGetsTheCardItMust) {
   fs::remove_all(d);
 }
 
+TEST(CliVerify, TheSchemeProtocolRunsOnTheFamilies) {
+  // Family members are generated in memory and handed to the code as scene files like any other:
+  // a metal-fluid member (stiffened-gas water) and impacts with transmissive ends.
+  const fs::path d = temp_dir("family");
+  const CliResult r = run_cli({"verify", "scheme", "--command", kSchemeCommand, "--family",
+                               std::string(EP1D_FAMILIES_DIR) + "/impacts.json", "--member", "metal-fluid/", "--member",
+                               "impact/tantalum", "--sample", "2", "--cells", "100,200,400", "--min-order", "0.4", "--out",
+                               (d / "card.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto card = read(d / "card.json");
+  ASSERT_EQ(card.at("studies").size(), 2u);
+  for (const auto& st : card.at("studies")) {
+    const std::string name = st.at("scene_file");
+    EXPECT_TRUE(name.rfind("metal-fluid/", 0) == 0 || name.rfind("impact/tantalum", 0) == 0) << name;
+    EXPECT_GE(st.at("plateaus").size(), 3u) << name;
+  }
+  fs::remove_all(d);
+  const CliResult bad = run_cli({"verify", "scheme", "--command", kSchemeCommand, "--family",
+                                 std::string(EP1D_FAMILIES_DIR) + "/impacts.json", "--member", "no-such-member"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no member"), std::string::npos) << bad.err;
+}
+
 TEST(CliVerify, ASchemeThatFailsIsReportedWithSceneAndResolution) {
   const std::string scene = kScenes + "/impact-elastic.json";
   struct Case {
