@@ -223,6 +223,43 @@ struct Tally {
   }
 };
 
+/// One problem's residual and what was measured there. A measure taken on both sides keeps the
+/// worse (`take`): the later side on a tie, never a NaN.
+struct Worst {
+  double value = 0.0;
+  std::string where;
+  /// Keeps x when it is at least the value so far, with `describe()`, which is only called then.
+  template <class Describe>
+  void take(double x, Describe describe) {
+    if (x >= value) {
+      value = x;
+      where = describe();
+    }
+  }
+};
+
+std::string side_name(int k) { return k == 0 ? "left" : "right"; }
+
+/// What a check reads from an answer beyond u* and sigma*: `has` says whether an answer carries it,
+/// `unreported` is the card's reason when no usable answer does, `missing` the bad-answer message
+/// when one usable answer does not.
+struct Need {
+  bool (*has)(const RiemannAnswer&);
+  const char* unreported;
+  const char* missing;
+};
+constexpr Need kNothing{[](const RiemannAnswer&) { return true; }, "", ""};
+constexpr Need kStarStates{[](const RiemannAnswer& a) -> bool { return a.left_star && a.right_star; },
+                           "the solver reports no star states (left_star, right_star)", "no star states in this answer"};
+constexpr Need kWaveSpeeds{[](const RiemannAnswer& a) -> bool { return a.lambda_left && a.lambda_right; },
+                           "the solver reports no wave speeds (lambda_left, lambda_right)", "no wave speeds in this answer"};
+constexpr Need kStarsAndSpeeds{
+    [](const RiemannAnswer& a) -> bool { return a.left_star && a.right_star && a.lambda_left && a.lambda_right; },
+    "the solver reports no star states or no wave speeds", "no star states or wave speeds in this answer"};
+constexpr Need kStarEnergies{
+    [](const RiemannAnswer& a) -> bool { return a.left_star && a.left_star->e && a.right_star && a.right_star->e; },
+    "the solver reports no star energies (left_star.e, right_star.e)", "no star energies in this answer"};
+
 /// Counts answers with an error as bad; returns false for them.
 bool usable(Tally& t, const RiemannProblem& p, const RiemannAnswer& a) {
   if (a.ok()) return true;
@@ -232,10 +269,68 @@ bool usable(Tally& t, const RiemannProblem& p, const RiemannAnswer& a) {
 
 /// A check needs a quantity the solver does not report when no usable answer has it (with no
 /// usable answer at all, the bad answers are the finding, not the missing quantity).
-template <class Has>
-bool reports(std::span<const RiemannAnswer> answers, Has has) {
+bool reports(std::span<const RiemannAnswer> answers, const Need& need) {
   const bool any_ok = std::any_of(answers.begin(), answers.end(), [](const RiemannAnswer& a) { return a.ok(); });
-  return !any_ok || std::any_of(answers.begin(), answers.end(), [&](const RiemannAnswer& a) { return a.ok() && has(a); });
+  return !any_ok ||
+         std::any_of(answers.begin(), answers.end(), [&](const RiemannAnswer& a) { return a.ok() && need.has(a); });
+}
+
+/// A check's result when the solver does not report what it needs (`need.unreported` says what).
+CheckResult not_applicable(const Check& c, std::span<const RiemannProblem> ps, const Need& need) {
+  Tally t(c, ps.size(), c.name);
+  t.not_applicable(need.unreported);
+  return t.r;
+}
+
+/// The loop of a check with one answer per problem: not applicable when the solver does not report
+/// what the check needs; otherwise an answer with an error or without what is needed is a bad
+/// answer, and every other problem's residual is `measure(problem, answer)` (a Worst).
+template <class Measure>
+CheckResult for_each_answer(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as,
+                            const Need& need, Measure measure) {
+  if (!reports(as, need)) return not_applicable(c, ps, need);
+  Tally t(c, ps.size(), c.name);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const RiemannProblem& p = ps[i];
+    const RiemannAnswer& a = as[i];
+    if (!usable(t, p, a)) continue;
+    if (!need.has(a)) {
+      t.bad(p, need.missing);
+      continue;
+    }
+    const Worst w = measure(p, a);
+    t.residual(p, w.value, w.where);
+  }
+  return t.r;
+}
+
+/// Each problem and its partner (a check comparing two solves): the pose of pose_pairs<Partner>.
+template <RiemannProblem (*Partner)(const RiemannProblem&)>
+std::vector<RiemannProblem> pose_pairs(std::span<const RiemannProblem> ps) {
+  std::vector<RiemannProblem> v;
+  for (const auto& p : ps) {
+    v.push_back(p);
+    v.push_back(Partner(p));
+  }
+  return v;
+}
+
+/// for_each_answer for the answers to pose_pairs<Partner>: problem p's answer a and its partner q's
+/// answer b, each counted bad against its own problem; the residual is `measure(p, a, q, b)`.
+template <RiemannProblem (*Partner)(const RiemannProblem&), class Measure>
+CheckResult for_each_pair(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as,
+                          Measure measure) {
+  Tally t(c, ps.size(), c.name);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const RiemannProblem& p = ps[i];
+    const RiemannProblem q = Partner(p);
+    const RiemannAnswer& a = as[2 * i];
+    const RiemannAnswer& b = as[2 * i + 1];
+    if (!usable(t, p, a) || !usable(t, q, b)) continue;
+    const Worst w = measure(p, a, q, b);
+    t.residual(p, w.value, w.where);
+  }
+  return t.r;
 }
 
 std::vector<RiemannProblem> identity_pose(std::span<const RiemannProblem> p) { return {p.begin(), p.end()}; }
@@ -250,22 +345,15 @@ std::vector<RiemannProblem> gen_fixed_point(std::uint64_t seed, std::size_t n) {
   return v;
 }
 CheckResult eval_fixed_point(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (a.plastic_left || a.plastic_right) {
-      t.residual(p, std::numeric_limits<double>::infinity(), "a plastic wave reported for equal states");
-      continue;
-    }
+  return for_each_answer(c, ps, as, kNothing, [](const RiemannProblem& p, const RiemannAnswer& a) -> Worst {
+    if (a.plastic_left || a.plastic_right)
+      return {std::numeric_limits<double>::infinity(), "a plastic wave reported for equal states"};
     const double us = u_scale(p), ss = sigma_scale(p);
     const double x = std::fmax(std::abs(a.u_star - p.left.u) / us,
                                std::fmax(std::abs(a.sigma_star - p.left.sigma()), std::abs(a.sigma_right() - p.left.sigma())) / ss);
-    t.residual(p, x / kEps, "u* " + fmt(a.u_star) + " for u " + fmt(p.left.u) + ", sigma* " + fmt(a.sigma_star) + " / " +
-                                fmt(a.sigma_right()) + " for sigma " + fmt(p.left.sigma()));
-  }
-  return t.r;
+    return {x / kEps, "u* " + fmt(a.u_star) + " for u " + fmt(p.left.u) + ", sigma* " + fmt(a.sigma_star) + " / " +
+                          fmt(a.sigma_right()) + " for sigma " + fmt(p.left.sigma())};
+  });
 }
 
 // ---- mirror-symmetry ------------------------------------------------------------------------------
@@ -279,32 +367,17 @@ RiemannProblem mirror(const RiemannProblem& p) {
   return m;
 }
 std::vector<RiemannProblem> gen_mirror(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kAllClasses, "mirror-symmetry"); }
-std::vector<RiemannProblem> pose_pairs_mirror(std::span<const RiemannProblem> ps) {
-  std::vector<RiemannProblem> v;
-  for (const auto& p : ps) {
-    v.push_back(p);
-    v.push_back(mirror(p));
-  }
-  return v;
-}
 CheckResult eval_mirror(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[2 * i];
-    const RiemannAnswer& b = as[2 * i + 1];
-    if (!usable(t, p, a) || !usable(t, mirror(p), b)) continue;
-    if (a.plastic_left != b.plastic_right || a.plastic_right != b.plastic_left) {
-      t.residual(p, std::numeric_limits<double>::infinity(), "the plastic flags are not swapped by the mirror image");
-      continue;
-    }
+  return for_each_pair<mirror>(c, ps, as, [](const RiemannProblem& p, const RiemannAnswer& a, const RiemannProblem&,
+                                             const RiemannAnswer& b) -> Worst {
+    if (a.plastic_left != b.plastic_right || a.plastic_right != b.plastic_left)
+      return {std::numeric_limits<double>::infinity(), "the plastic flags are not swapped by the mirror image"};
     const double us = u_scale(p), ss = sigma_scale(p);
     const double x = std::fmax(std::abs(a.u_star + b.u_star) / us,
                                std::fmax(std::abs(a.sigma_star - b.sigma_right()), std::abs(a.sigma_right() - b.sigma_star)) / ss);
-    t.residual(p, x, "u* " + fmt(a.u_star) + " and mirrored " + fmt(b.u_star) + ", sigma* " + fmt(a.sigma_star) +
-                         " and mirrored " + fmt(b.sigma_right()));
-  }
-  return t.r;
+    return {x, "u* " + fmt(a.u_star) + " and mirrored " + fmt(b.u_star) + ", sigma* " + fmt(a.sigma_star) +
+                   " and mirrored " + fmt(b.sigma_right())};
+  });
 }
 
 // ---- galilean-invariance --------------------------------------------------------------------------
@@ -323,52 +396,25 @@ RiemannProblem shifted(const RiemannProblem& p) {
   return m;
 }
 std::vector<RiemannProblem> gen_galilean(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kSolidClasses, "galilean-invariance"); }
-std::vector<RiemannProblem> pose_pairs_galilean(std::span<const RiemannProblem> ps) {
-  std::vector<RiemannProblem> v;
-  for (const auto& p : ps) {
-    v.push_back(p);
-    v.push_back(shifted(p));
-  }
-  return v;
-}
 CheckResult eval_galilean(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannProblem q = shifted(p);
-    const RiemannAnswer& a = as[2 * i];
-    const RiemannAnswer& b = as[2 * i + 1];
-    if (!usable(t, p, a) || !usable(t, q, b)) continue;
+  return for_each_pair<shifted>(c, ps, as, [](const RiemannProblem& p, const RiemannAnswer& a, const RiemannProblem& q,
+                                              const RiemannAnswer& b) -> Worst {
     const double U = shift_of(p);
     const double us = u_scale(q), ss = sigma_scale(q);
     const double x = std::fmax(std::abs(b.u_star - a.u_star - U) / us,
                                std::fmax(std::abs(b.sigma_star - a.sigma_star), std::abs(b.sigma_right() - a.sigma_right())) / ss);
-    t.residual(p, x, "u* " + fmt(a.u_star) + " and shifted by " + fmt(U) + ": " + fmt(b.u_star) + ", sigma* " +
-                         fmt(a.sigma_star) + " and " + fmt(b.sigma_star));
-  }
-  return t.r;
+    return {x, "u* " + fmt(a.u_star) + " and shifted by " + fmt(U) + ": " + fmt(b.u_star) + ", sigma* " +
+                   fmt(a.sigma_star) + " and " + fmt(b.sigma_star)};
+  });
 }
 
 // ---- velocity-continuity --------------------------------------------------------------------------
 std::vector<RiemannProblem> gen_velocity(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kAllClasses, "velocity-continuity"); }
 CheckResult eval_velocity(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!reports(as, [](const RiemannAnswer& a) { return a.left_star && a.right_star; })) {
-    t.not_applicable("the solver reports no star states (left_star, right_star)");
-    return t.r;
-  }
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.left_star || !a.right_star) {
-      t.bad(p, "no star states in this answer");
-      continue;
-    }
+  return for_each_answer(c, ps, as, kStarStates, [](const RiemannProblem& p, const RiemannAnswer& a) -> Worst {
     const double x = std::fmax(std::abs(a.left_star->u - a.u_star), std::abs(a.right_star->u - a.u_star)) / u_scale(p);
-    t.residual(p, x / kEps, "u* " + fmt(a.u_star) + ", star states' u " + fmt(a.left_star->u) + " | " + fmt(a.right_star->u));
-  }
-  return t.r;
+    return {x / kEps, "u* " + fmt(a.u_star) + ", star states' u " + fmt(a.left_star->u) + " | " + fmt(a.right_star->u)};
+  });
 }
 
 // ---- stress-continuity ----------------------------------------------------------------------------
@@ -392,11 +438,7 @@ std::vector<RiemannProblem> gen_stress(std::uint64_t seed, std::size_t n) {
   return v;
 }
 CheckResult eval_stress(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
+  return for_each_answer(c, ps, as, kNothing, [](const RiemannProblem&, const RiemannAnswer& a) -> Worst {
     // The reported stresses, and where the star states are reported the stresses they carry
     // (sigma = s - p: one rounding of max(|p*|, |s*|) per side).
     double jump = std::abs(a.sigma_star - a.sigma_right());
@@ -408,34 +450,20 @@ CheckResult eval_stress(const Check& c, std::span<const RiemannProblem> ps, std:
                                    std::abs(a.right_star->s));
       detail += ", star states' sigma " + fmt(a.left_star->sigma()) + " | " + fmt(a.right_star->sigma());
     }
-    t.residual(p, scale == 0.0 ? 0.0 : jump / scale / kEps, detail);
-  }
-  return t.r;
+    return {scale == 0.0 ? 0.0 : jump / scale / kEps, detail};
+  });
 }
 
 // ---- wave-ordering --------------------------------------------------------------------------------
 std::vector<RiemannProblem> gen_ordering(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kAllClasses, "wave-ordering"); }
 CheckResult eval_ordering(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!reports(as, [](const RiemannAnswer& a) { return a.lambda_left && a.lambda_right; })) {
-    t.not_applicable("the solver reports no wave speeds (lambda_left, lambda_right)");
-    return t.r;
-  }
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.lambda_left || !a.lambda_right) {
-      t.bad(p, "no wave speeds in this answer");
-      continue;
-    }
+  return for_each_answer(c, ps, as, kWaveSpeeds, [](const RiemannProblem& p, const RiemannAnswer& a) -> Worst {
     // lambda_left < u* < lambda_right: the star region lies between the waves that bound it. The
     // residual is the worse violation over u_scale.
     const double v = std::fmax(a.u_star - *a.lambda_right, *a.lambda_left - a.u_star);
-    t.residual(p, std::fmax(v, 0.0) / u_scale(p),
-               "lambda_left " + fmt(*a.lambda_left) + ", u* " + fmt(a.u_star) + ", lambda_right " + fmt(*a.lambda_right));
-  }
-  return t.r;
+    return {std::fmax(v, 0.0) / u_scale(p),
+            "lambda_left " + fmt(*a.lambda_left) + ", u* " + fmt(a.u_star) + ", lambda_right " + fmt(*a.lambda_right)};
+  });
 }
 
 // ---- rankine-hugoniot (mass, momentum) ------------------------------------------------------------
@@ -448,92 +476,48 @@ ReportedState ahead(const RiemannProblem& p, const RiemannAnswer& a, int k) {
   return {in.rho, in.u, in.p, in.s, std::nullopt};
 }
 std::vector<RiemannProblem> gen_rh(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kSolidClasses, "rankine-hugoniot"); }
-bool needs_waves(Tally& t, std::span<const RiemannAnswer> as) {
-  if (!reports(as, [](const RiemannAnswer& a) { return a.left_star && a.right_star && a.lambda_left && a.lambda_right; })) {
-    t.not_applicable("the solver reports no star states or no wave speeds");
-    return false;
-  }
-  return true;
-}
 CheckResult eval_rh_mass(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!needs_waves(t, as)) return t.r;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.left_star || !a.right_star || !a.lambda_left || !a.lambda_right) {
-      t.bad(p, "no star states or wave speeds in this answer");
-      continue;
-    }
-    double worst = 0.0;
-    std::string detail;
+  return for_each_answer(c, ps, as, kStarsAndSpeeds, [](const RiemannProblem& p, const RiemannAnswer& a) {
+    Worst w;
     for (int k = 0; k < 2; ++k) {
-      const ReportedState w = ahead(p, a, k);
+      const ReportedState ah = ahead(p, a, k);
       const double lambda = k == 0 ? *a.lambda_left : *a.lambda_right;
       const ReportedState& star = k == 0 ? *a.left_star : *a.right_star;
       // rho* (lambda - u*) = rho~ (lambda - u~)
-      const double m_ahead = w.rho * (lambda - w.u);
+      const double m_ahead = ah.rho * (lambda - ah.u);
       const double m_star = star.rho * (lambda - a.u_star);
-      const double x = std::abs(m_star - m_ahead) / std::fmax(std::abs(m_ahead), 1e-300);
-      if (x >= worst) {
-        worst = x;
-        detail = std::string(k == 0 ? "left" : "right") + " wave: mass flux " + fmt(m_star) + " behind, " + fmt(m_ahead) + " ahead";
-      }
+      w.take(std::abs(m_star - m_ahead) / std::fmax(std::abs(m_ahead), 1e-300), [&] {
+        return side_name(k) + " wave: mass flux " + fmt(m_star) + " behind, " + fmt(m_ahead) + " ahead";
+      });
     }
-    t.residual(p, worst, detail);
-  }
-  return t.r;
+    return w;
+  });
 }
 CheckResult eval_rh_momentum(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!needs_waves(t, as)) return t.r;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.lambda_left || !a.lambda_right) {
-      t.bad(p, "no wave speeds in this answer");
-      continue;
-    }
-    double worst = 0.0;
-    std::string detail;
+  // Applicable where its pair rankine-hugoniot-mass is (star states and wave speeds reported); an
+  // answer needs only the wave speeds.
+  if (!reports(as, kStarsAndSpeeds)) return not_applicable(c, ps, kStarsAndSpeeds);
+  return for_each_answer(c, ps, as, kWaveSpeeds, [](const RiemannProblem& p, const RiemannAnswer& a) {
+    Worst w;
     for (int k = 0; k < 2; ++k) {
-      const ReportedState w = ahead(p, a, k);
+      const ReportedState ah = ahead(p, a, k);
       const double lambda = k == 0 ? *a.lambda_left : *a.lambda_right;
       const double sigma = k == 0 ? a.sigma_star : a.sigma_right();
       // sigma* = sigma~ - rho~ (lambda - u~) (u* - u~)
-      const double m = w.rho * (lambda - w.u);
-      const double rhs = w.sigma() - m * (a.u_star - w.u);
-      const double x = std::abs(sigma - rhs) / (std::abs(w.sigma()) + std::abs(m * (a.u_star - w.u)) + 1.0);
-      if (x >= worst) {
-        worst = x;
-        detail = std::string(k == 0 ? "left" : "right") + " wave: sigma* " + fmt(sigma) + ", jump condition " + fmt(rhs);
-      }
+      const double m = ah.rho * (lambda - ah.u);
+      const double rhs = ah.sigma() - m * (a.u_star - ah.u);
+      w.take(std::abs(sigma - rhs) / (std::abs(ah.sigma()) + std::abs(m * (a.u_star - ah.u)) + 1.0),
+             [&] { return side_name(k) + " wave: sigma* " + fmt(sigma) + ", jump condition " + fmt(rhs); });
     }
-    t.residual(p, worst, detail);
-  }
-  return t.r;
+    return w;
+  });
 }
 
 // ---- star-eos -------------------------------------------------------------------------------------
 std::vector<RiemannProblem> gen_eos(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kAllClasses, "star-eos"); }
 CheckResult eval_eos(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!reports(as, [](const RiemannAnswer& a) { return a.left_star && a.left_star->e && a.right_star && a.right_star->e; })) {
-    t.not_applicable("the solver reports no star energies (left_star.e, right_star.e)");
-    return t.r;
-  }
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.left_star || !a.left_star->e || !a.right_star || !a.right_star->e) {
-      t.bad(p, "no star energies in this answer");
-      continue;
-    }
-    double worst = 0.0;
-    std::string detail;
+  return for_each_answer(c, ps, as, kStarEnergies, [](const RiemannProblem& p, const RiemannAnswer& a) {
+    Worst w;
     for (int k = 0; k < 2; ++k) {
       const ReportedState& s = k == 0 ? *a.left_star : *a.right_star;
       const Eos& eos = (k == 0 ? p.left_material : p.right_material).eos;
@@ -541,35 +525,18 @@ CheckResult eval_eos(const Check& c, std::span<const RiemannProblem> ps, std::sp
       const double a0 = pressure(eos, s.rho, 0.0);
       const double pe = pressure(eos, s.rho, *s.e);
       const double scale = std::abs(a0) + std::abs(pe - a0) + std::abs(s.p);
-      const double x = std::abs(pe - s.p) / scale / kEps;
-      if (x >= worst) {
-        worst = x;
-        detail = std::string(k == 0 ? "left" : "right") + " star: p " + fmt(s.p) + ", EOS p(rho*, e*) " + fmt(pe);
-      }
+      w.take(std::abs(pe - s.p) / scale / kEps,
+             [&] { return side_name(k) + " star: p " + fmt(s.p) + ", EOS p(rho*, e*) " + fmt(pe); });
     }
-    t.residual(p, worst, detail);
-  }
-  return t.r;
+    return w;
+  });
 }
 
 // ---- yield-surface --------------------------------------------------------------------------------
 std::vector<RiemannProblem> gen_yield(std::uint64_t seed, std::size_t n) { return mixed(seed, n, kAllClasses, "yield-surface"); }
 CheckResult eval_yield(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  if (!reports(as, [](const RiemannAnswer& a) { return a.left_star && a.right_star; })) {
-    t.not_applicable("the solver reports no star states (left_star, right_star)");
-    return t.r;
-  }
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
-    if (!a.left_star || !a.right_star) {
-      t.bad(p, "no star states in this answer");
-      continue;
-    }
-    double worst = 0.0;
-    std::string detail;
+  return for_each_answer(c, ps, as, kStarStates, [](const RiemannProblem& p, const RiemannAnswer& a) {
+    Worst w;
     for (int k = 0; k < 2; ++k) {
       const Material& m = k == 0 ? p.left_material : p.right_material;
       const double s = (k == 0 ? a.left_star : a.right_star)->s;
@@ -577,15 +544,11 @@ CheckResult eval_yield(const Check& c, std::span<const RiemannProblem> ps, std::
       // s_yield + mu), relative to s_yield; any deviator in a fluid (s_yield = 0) is a violation.
       const double sy = m.has_strength() ? s_yield(m) : 0.0;
       const double excess = std::abs(s) - sy - 1e-12 * (sy + m.shear_modulus());
-      const double x = excess <= 0.0 ? 0.0 : (sy > 0.0 ? excess / sy : std::numeric_limits<double>::infinity());
-      if (x >= worst) {
-        worst = x;
-        detail = std::string(k == 0 ? "left" : "right") + " star s_xx " + fmt(s) + ", 2 Y0 / 3 = " + fmt(sy);
-      }
+      w.take(excess <= 0.0 ? 0.0 : (sy > 0.0 ? excess / sy : std::numeric_limits<double>::infinity()),
+             [&] { return side_name(k) + " star s_xx " + fmt(s) + ", 2 Y0 / 3 = " + fmt(sy); });
     }
-    t.residual(p, worst, detail);
-  }
-  return t.r;
+    return w;
+  });
 }
 
 // ---- fluid-hllc -----------------------------------------------------------------------------------
@@ -594,11 +557,7 @@ CheckResult eval_fluid(const Check& c, std::span<const RiemannProblem> ps, std::
   // mu = Y0 = 0: Toro's HLLC (Toro 2009, section 10.4.2, eqs. 10.37 and 10.40 in Lagrangian form:
   // p* = p_K + rho_K (S_K - u_K)(S* - u_K)) with the paper's speed estimates (MODEL.md 3.1):
   // S_L = min(u_L - a_L, u_R - a_R, 0), S_R = max(u_L + a_L, u_R + a_R, 0), written here independently.
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
+  return for_each_answer(c, ps, as, kNothing, [](const RiemannProblem& p, const RiemannAnswer& a) -> Worst {
     const State& l = p.left;
     const State& r = p.right;
     const auto sound = [](const Eos& eos, const State& w) {
@@ -619,10 +578,9 @@ CheckResult eval_fluid(const Check& c, std::span<const RiemannProblem> ps, std::
       x = std::fmax(x, std::abs(a.right_star->rho - r.rho * (sr - r.u) / (sr - s_star)) / a.right_star->rho);
       if (a.left_star->s != 0.0 || a.right_star->s != 0.0) x = std::numeric_limits<double>::infinity();
     }
-    t.residual(p, x / kEps, "u* " + fmt(a.u_star) + " (HLLC " + fmt(s_star) + "), sigma* " + fmt(a.sigma_star) + " (HLLC " +
-                                fmt(-p_star) + ")");
-  }
-  return t.r;
+    return {x / kEps, "u* " + fmt(a.u_star) + " (HLLC " + fmt(s_star) + "), sigma* " + fmt(a.sigma_star) + " (HLLC " +
+                          fmt(-p_star) + ")"};
+  });
 }
 
 // ---- exact-shock-only -----------------------------------------------------------------------------
@@ -659,20 +617,15 @@ std::vector<RiemannProblem> gen_shock_only(std::uint64_t seed, std::size_t n) {
   return v;
 }
 CheckResult eval_shock_only(const Check& c, std::span<const RiemannProblem> ps, std::span<const RiemannAnswer> as) {
-  Tally t(c, ps.size(), c.name);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const RiemannProblem& p = ps[i];
-    const RiemannAnswer& a = as[i];
-    if (!usable(t, p, a)) continue;
+  return for_each_answer(c, ps, as, kNothing, [](const RiemannProblem& p, const RiemannAnswer& a) -> Worst {
     const exact::ExactSolution x = exact::solve_exact(p.left, p.right, p.left_material, p.right_material);
     // u relative to the velocity jump (u* may be 0), sigma relative to |sigma*| (both sides).
     const double eu = std::abs(a.u_star - x.u_star) / (std::abs(p.left.u - p.right.u) + 1.0);
     const double d = std::fmax(std::abs(x.sigma_star), 1.0);
     const double es = std::fmax(std::abs(a.sigma_star - x.sigma_star), std::abs(a.sigma_right() - x.sigma_star)) / d;
-    t.residual(p, std::fmax(eu, es), "u* " + fmt(a.u_star) + " (exact " + fmt(x.u_star) + "), sigma* " + fmt(a.sigma_star) +
-                                         " (exact " + fmt(x.sigma_star) + ")");
-  }
-  return t.r;
+    return {std::fmax(eu, es), "u* " + fmt(a.u_star) + " (exact " + fmt(x.u_star) + "), sigma* " + fmt(a.sigma_star) +
+                                   " (exact " + fmt(x.sigma_star) + ")"};
+  });
 }
 
 // The table. Bounds: "ulps" are multiples of DBL_EPSILON of the scale in the unit column.
@@ -684,11 +637,11 @@ constexpr Check kChecks[] = {
     {"mirror-symmetry", "swapping the sides and negating velocities negates u*, swaps sigma*_l and sigma*_r and the plastic flags",
      "relative to the velocity / stress scales", 1e-12,
      "formulas are not written symmetrically; agreement to round-off, ~1e3 ulps through a yield state", 600, gen_mirror,
-     eval_mirror, pose_pairs_mirror},
+     eval_mirror, pose_pairs<mirror>},
     {"galilean-invariance", "adding U to both velocities adds U to u* and leaves sigma* unchanged",
      "relative to the velocity / stress scales", 1e-12,
      "u - c and u + c change by roundings of |u| + c; ~1e3 ulps through a yield state", 600, gen_galilean, eval_galilean,
-     pose_pairs_galilean},
+     pose_pairs<shifted>},
     {"velocity-continuity", "both star states carry the contact velocity u*", "ulps of the velocity scale", 16.0,
      "the star velocity is the contact velocity by construction: at most a rounding", 600, gen_velocity, eval_velocity},
     {"stress-continuity",
