@@ -10,6 +10,7 @@
 // meant for verification and references, not a hot-loop path.
 #pragma once
 
+#include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
 #include "ep1d/core/state.hpp"
 #include "ep1d/riemann/wave_speeds.hpp"
@@ -35,5 +36,20 @@ struct ExactShockPolicy {
 /// The exact-shock speeds of HLLCE (one wave per side: the jump from the initial state to the exact
 /// star state) for the problem (l | r).
 [[nodiscard]] SpeedPair exact_shock_speeds(const State& l, const State& r, const Material& ml, const Material& mr);
+
+/// Calls solve(SpeedPair) with the two speeds of HLLCE, HLL and (before its symmetrisation) Rusanov
+/// for `strategy`, either spelling (with_speed_policy): exact_shock_speeds for exact-shock, else the
+/// estimate (3.37) of wave_speeds.hpp.
+template <LinearEos EL, LinearEos ER, class Strategy, class Solve>
+EP1D_INLINE decltype(auto) with_speed_pair(const State& l, const State& r, const Medium<EL>& ml, const Medium<ER>& mr,
+                                           Strategy strategy, Solve&& solve) {
+  return with_speed_policy(strategy, [&](auto tag) EP1D_LAMBDA_INLINE {
+    if constexpr (decltype(tag)::value == WaveSpeeds::exact_shock) {
+      return solve(exact_shock_speeds(l, r, to_material(ml), to_material(mr)));
+    } else {
+      return solve(estimate_wave_speeds(l, r, ml, mr, tag));
+    }
+  });
+}
 
 }  // namespace ep1d

@@ -228,13 +228,13 @@ struct MhllcepSolver {
   template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
   [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
                                                      const Medium<ER>& mr, Strategy strategy) const {
-    if constexpr (std::is_same_v<Strategy, WaveSpeeds>) {
-      return with_wave_speeds(strategy, [&](auto tag) { return (*this)(l, r, ml, mr, tag); });
-    } else if constexpr (Strategy::value == WaveSpeeds::exact_shock) {
-      return mhllcep_solve(l, r, ml, mr, exact_shock_policy(l, r, to_material(ml), to_material(mr)));
-    } else {
-      return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER, Strategy>{ml, mr, strategy});
-    }
+    return with_speed_policy(strategy, [&](auto tag) EP1D_LAMBDA_INLINE {
+      if constexpr (decltype(tag)::value == WaveSpeeds::exact_shock) {
+        return mhllcep_solve(l, r, ml, mr, exact_shock_policy(l, r, to_material(ml), to_material(mr)));
+      } else {
+        return mhllcep_solve(l, r, ml, mr, PaperSpeedPolicy<EL, ER, decltype(tag)>{ml, mr, tag});
+      }
+    });
   }
 };
 

@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
-#include <type_traits>
 
 #include "ep1d/core/inline.hpp"
 #include "ep1d/core/material.hpp"
@@ -50,13 +49,9 @@ struct RusanovSolver {
   template <LinearEos EL, LinearEos ER, class Strategy = WaveSpeeds>
   [[nodiscard]] EP1D_INLINE RiemannResult operator()(const State& l, const State& r, const Medium<EL>& ml,
                                                      const Medium<ER>& mr, Strategy strategy) const {
-    if constexpr (std::is_same_v<Strategy, WaveSpeeds>) {
-      return with_wave_speeds(strategy, [&](auto tag) { return (*this)(l, r, ml, mr, tag); });
-    } else if constexpr (Strategy::value == WaveSpeeds::exact_shock) {
-      return hll_solve(l, r, ml, mr, rusanov_speeds(l, r, exact_shock_speeds(l, r, to_material(ml), to_material(mr))));
-    } else {
-      return hll_solve(l, r, ml, mr, rusanov_speeds(l, r, estimate_wave_speeds(l, r, ml, mr, strategy)));
-    }
+    return with_speed_pair(l, r, ml, mr, strategy, [&](SpeedPair speeds) EP1D_LAMBDA_INLINE {
+      return hll_solve(l, r, ml, mr, rusanov_speeds(l, r, speeds));
+    });
   }
 };
 

@@ -58,6 +58,19 @@ decltype(auto) with_wave_speeds(WaveSpeeds ws, F&& f) {
   return f(WaveSpeedsTag<WaveSpeeds::paper>{});
 }
 
+/// A Riemann solver's entry for either spelling of its strategy: calls solve(WaveSpeedsTag<S>{}),
+/// the speed policy fixed at compile time. A run-time `WaveSpeeds` is dispatched once here
+/// (with_wave_speeds); a tag (the scheme's sweeps) goes straight through, so a sweep's call is
+/// solve(tag) alone.
+template <class Strategy, class Solve>
+EP1D_INLINE decltype(auto) with_speed_policy(Strategy strategy, Solve&& solve) {
+  if constexpr (std::is_same_v<Strategy, WaveSpeeds>) {
+    return with_wave_speeds(strategy, solve);
+  } else {
+    return solve(strategy);
+  }
+}
+
 template <LinearEos E, class Strategy = WaveSpeeds>
 [[nodiscard]] EP1D_INLINE double signal_speed(const Medium<E>& m, const State& w, Strategy strategy) noexcept {
   const bool plastic = WaveSpeeds(strategy) == WaveSpeeds::plastic_aware && at_yield(m, w.s);
