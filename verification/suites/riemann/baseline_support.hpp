@@ -1,6 +1,6 @@
-// Support shared by the baseline solvers' tests (hll_test.cpp, rusanov_test.cpp): the round-off
-// scales of (u*, sigma*), the shock-only check of an exact solution, and an independent classical
-// gas state for the fluid limits.
+// Support shared by the baseline solvers' tests (baseline_test.cpp, hll_test.cpp, rusanov_test.cpp):
+// the strategies and problem count they run, the round-off scales of (u*, sigma*), the shock-only
+// check of an exact solution, and an independent classical gas state for the fluid limits.
 //
 // Round-off scales. u* = (a_r u_r - a_l u_l + sigma_r - sigma_l) / (a_r - a_l) (MODEL.md 3.5, B4) with
 // mass fluxes |a| ~ rho c ~ 4e7 kg/m^2/s: its numerator's terms reach |sigma| + |a u| ~ 1e10, so one
@@ -16,6 +16,10 @@
 #include "ep1d/riemann/solvers.hpp"
 
 namespace ep1d::test {
+
+/// The strategies and the problem count of the random-problem tests.
+inline constexpr WaveSpeeds kStrategies[] = {WaveSpeeds::paper, WaveSpeeds::plastic_aware};
+inline constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50
 
 /// One problem through a solver type (not the run-time dispatch: the type itself is under test).
 template <class Solver>

@@ -1,7 +1,9 @@
 // The HLL baseline (riemann/hll.hpp, MODEL.md 3.5): the properties it must have, and — measured,
 // where informative — those it must not: no contact wave (one mixed star state at a material
 // interface, not a jump solution of either side) and no plastic wave (not exact on a two-wave side,
-// even with exact-shock speeds). Round-off scales: baseline_support.hpp.
+// even with exact-shock speeds). What it shares with Rusanov (the fixed point, the exact mirror
+// image, continuity and both momentum relations): baseline_test.cpp. Round-off scales:
+// baseline_support.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,79 +16,8 @@
 namespace ep1d {
 namespace {
 
-constexpr WaveSpeeds kStrategies[] = {WaveSpeeds::paper, WaveSpeeds::plastic_aware};
-constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50
-
 RiemannResult hll(const State& l, const State& r, const Material& ml, const Material& mr, WaveSpeeds ws) {
   return test::solve_with<HllSolver>(l, r, ml, mr, ws);
-}
-
-TEST(Hll, EqualStatesAreAFixedPoint) {
-  // W_l = W_r: u* = u, sigma* = sigma, the star state is W (rho, e and s) and no side is plastic.
-  // u*, sigma*: a few roundings of their scales (16 ulps). rho* = 1 / tau*, tau* a sum of two
-  // terms ~ tau: 16 ulps of rho. e* = E* - u*^2/2: 16 ulps of |e| + u^2. s*: each side's elastic
-  // path over ln(rho*/rho) ~ 1e-16 times (4/3) mu, so 16 ulps of |s| + mu.
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(2101, kProblems)) {
-      const State& w = pb.left;
-      const Material& m = *pb.left_material;
-      const RiemannResult r = hll(w, w, m, m, ws);
-      const double e = internal_energy(m.eos, w.rho, w.p);
-      EXPECT_NEAR(r.u_star, w.u, 16 * test::kEps * test::u_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_NEAR(r.sigma_star, w.sigma(), 16 * test::kEps * test::sigma_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.rho, w.rho, 16 * test::kEps * w.rho) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.e, e, 16 * test::kEps * (std::abs(e) + w.u * w.u)) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.s, w.s, 16 * test::kEps * (std::abs(w.s) + m.shear_modulus())) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_left) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_right) << test::to_string(w);
-    }
-  }
-}
-
-TEST(Hll, MirrorSymmetryIsExact) {
-  // Swap the sides and negate the velocities: with a_l <-> -a_r every term of B3-B7 maps to itself
-  // or its negative, and IEEE rounding is symmetric under negation, so the mirror image is exact to
-  // the bit (the Davis bounds negate exactly too): u* negated, everything else swapped.
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(2102, kProblems)) {
-      const State ml{pb.right.rho, -pb.right.u, pb.right.p, pb.right.s};
-      const State mr{pb.left.rho, -pb.left.u, pb.left.p, pb.left.s};
-      const RiemannResult a = hll(pb.left, pb.right, *pb.left_material, *pb.right_material, ws);
-      const RiemannResult b = hll(ml, mr, *pb.right_material, *pb.left_material, ws);
-      EXPECT_EQ(a.u_star, -b.u_star) << pb.describe();
-      EXPECT_EQ(a.sigma_star, b.sigma_star) << pb.describe();
-      EXPECT_EQ(a.left_star.rho, b.right_star.rho) << pb.describe();
-      EXPECT_EQ(a.left_star.e, b.right_star.e) << pb.describe();
-      EXPECT_EQ(a.left_star.s, b.right_star.s) << pb.describe();
-      EXPECT_EQ(a.right_star.s, b.left_star.s) << pb.describe();
-      EXPECT_EQ(a.lambda_left, -b.lambda_right) << pb.describe();
-      EXPECT_EQ(a.plastic_left, b.plastic_right) << pb.describe();
-      EXPECT_EQ(a.plastic_right, b.plastic_left) << pb.describe();
-    }
-  }
-}
-
-TEST(Hll, VelocityAndStressAreContinuousAndSatisfyBothMomentumRelations) {
-  // One state, so u* and sigma* are single-valued by construction (bitwise). B5 is also each side's
-  // momentum relation sigma* = sigma_K - a_K (u* - u_K), a_K = rho_K (lambda_K - u_K): three
-  // algebraically equal forms, 64 ulps of the stress scale apart.
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(2103, kProblems)) {
-      const State &l = pb.left, &r = pb.right;
-      const RiemannResult h = hll(l, r, *pb.left_material, *pb.right_material, ws);
-      EXPECT_EQ(h.sigma_star, h.sigma_star_right);
-      EXPECT_EQ(h.left_star.u, h.u_star);
-      EXPECT_EQ(h.right_star.u, h.u_star);
-      EXPECT_EQ(h.left_star.rho, h.right_star.rho);
-      EXPECT_EQ(h.left_star.e, h.right_star.e);
-      const double a_l = l.rho * (h.lambda_left - l.u), a_r = r.rho * (h.lambda_right - r.u);
-      EXPECT_LT(a_l, 0.0);
-      EXPECT_GT(a_r, 0.0);
-      const double tol = 64 * test::kEps * test::sigma_scale(l, r, *pb.left_material, *pb.right_material);
-      EXPECT_NEAR(h.sigma_star, l.sigma() - a_l * (h.u_star - l.u), tol) << pb.describe();
-      EXPECT_NEAR(h.sigma_star, r.sigma() - a_r * (h.u_star - r.u), tol) << pb.describe();
-    }
-  }
 }
 
 TEST(Hll, IsMhllcepsPredictorAndUnclampedHllce) {
@@ -95,9 +26,9 @@ TEST(Hll, IsMhllcepsPredictorAndUnclampedHllce) {
   // same formulas in other operation orders (HLLCE's through its x_K = s-bar): 64 ulps. Where
   // MHLLCEP does find a plastic wave they differ by a physical amount (counted, and required on at
   // least one problem in ten: the random set has a third of its sides at yield).
-  for (const WaveSpeeds ws : kStrategies) {
+  for (const WaveSpeeds ws : test::kStrategies) {
     std::size_t elastic = 0, plastic_differ = 0, plastic = 0;
-    for (const auto& pb : test::random_problems(2104, kProblems)) {
+    for (const auto& pb : test::random_problems(2104, test::kProblems)) {
       const State &l = pb.left, &r = pb.right;
       const Material &ml = *pb.left_material, &mr = *pb.right_material;
       const RiemannResult h = hll(l, r, ml, mr, ws);
@@ -120,8 +51,8 @@ TEST(Hll, IsMhllcepsPredictorAndUnclampedHllce) {
     std::printf("[hll vs mhllcep, %s] %zu problems without a plastic wave (equal), %zu with one, of which %zu differ"
                 " by > 1e-6 in sigma*\n",
                 std::string(name_of(ws)).c_str(), elastic, plastic, plastic_differ);
-    EXPECT_GT(elastic, kProblems / 10);
-    EXPECT_GT(plastic_differ, kProblems / 10);
+    EXPECT_GT(elastic, test::kProblems / 10);
+    EXPECT_GT(plastic_differ, test::kProblems / 10);
   }
 }
 
@@ -139,7 +70,7 @@ TEST(Hll, FluidLimitIsClassicalHll) {
   std::mt19937_64 rng(2105);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double worst[4] = {0, 0, 0, 0};
-  for (const WaveSpeeds ws : kStrategies) {
+  for (const WaveSpeeds ws : test::kStrategies) {
     for (const Material& ml : fluids) {
       for (const Material& mr : fluids) {
         for (int i = 0; i < 50; ++i) {

@@ -1,8 +1,9 @@
 // The Rusanov / local Lax-Friedrichs baseline (riemann/rusanov.hpp, MODEL.md 3.6): HLL with both
 // waves at one speed S about the mean velocity. The properties it must have, and — measured, where
 // informative — those it must not: neither side's own wave speed (not exact on an asymmetric
-// shock-only problem even with exact-shock speeds), more diffusion than HLL. Round-off scales:
-// baseline_support.hpp.
+// shock-only problem even with exact-shock speeds), more diffusion than HLL. What it shares with HLL
+// (the fixed point, the exact mirror image, continuity and both momentum relations):
+// baseline_test.cpp. Round-off scales: baseline_support.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,56 +16,15 @@
 namespace ep1d {
 namespace {
 
-constexpr WaveSpeeds kStrategies[] = {WaveSpeeds::paper, WaveSpeeds::plastic_aware};
-constexpr std::size_t kProblems = 600;  // 12 material/regime classes x 50
-
 RiemannResult rusanov(const State& l, const State& r, const Material& ml, const Material& mr, WaveSpeeds ws) {
   return test::solve_with<RusanovSolver>(l, r, ml, mr, ws);
-}
-
-TEST(Rusanov, EqualStatesAreAFixedPoint) {
-  // As Hll.EqualStatesAreAFixedPoint (the same B3-B7 with the symmetric pair): 16 ulps of each scale.
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(2201, kProblems)) {
-      const State& w = pb.left;
-      const Material& m = *pb.left_material;
-      const RiemannResult r = rusanov(w, w, m, m, ws);
-      const double e = internal_energy(m.eos, w.rho, w.p);
-      EXPECT_NEAR(r.u_star, w.u, 16 * test::kEps * test::u_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_NEAR(r.sigma_star, w.sigma(), 16 * test::kEps * test::sigma_scale(w, w, m, m)) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.rho, w.rho, 16 * test::kEps * w.rho) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.e, e, 16 * test::kEps * (std::abs(e) + w.u * w.u)) << test::to_string(w);
-      EXPECT_NEAR(r.left_star.s, w.s, 16 * test::kEps * (std::abs(w.s) + m.shear_modulus())) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_left) << test::to_string(w);
-      EXPECT_FALSE(r.plastic_right) << test::to_string(w);
-    }
-  }
-}
-
-TEST(Rusanov, MirrorSymmetryIsExact) {
-  // u_bar and S map to -u_bar and S exactly, and the rest is HLL's: exact to the bit (see
-  // Hll.MirrorSymmetryIsExact).
-  for (const WaveSpeeds ws : kStrategies) {
-    for (const auto& pb : test::random_problems(2202, kProblems)) {
-      const State ml{pb.right.rho, -pb.right.u, pb.right.p, pb.right.s};
-      const State mr{pb.left.rho, -pb.left.u, pb.left.p, pb.left.s};
-      const RiemannResult a = rusanov(pb.left, pb.right, *pb.left_material, *pb.right_material, ws);
-      const RiemannResult b = rusanov(ml, mr, *pb.right_material, *pb.left_material, ws);
-      EXPECT_EQ(a.u_star, -b.u_star) << pb.describe();
-      EXPECT_EQ(a.sigma_star, b.sigma_star) << pb.describe();
-      EXPECT_EQ(a.left_star.rho, b.right_star.rho) << pb.describe();
-      EXPECT_EQ(a.left_star.s, b.right_star.s) << pb.describe();
-      EXPECT_EQ(a.lambda_left, -b.lambda_right) << pb.describe();
-      EXPECT_EQ(a.plastic_left, b.plastic_right) << pb.describe();
-    }
-  }
 }
 
 TEST(Rusanov, OneSpeedAboutTheMeanAtLeastTheSignalSpeedsAndHlls) {
   // R1: lambda_l + lambda_r = 2 u_bar (to roundings of u_bar + S: 4 ulps), S >= |u_K - u_bar| + c_K
   // (the elastic signal speeds in the mean frame, paper strategy), and both waves outside HLL's (the
-  // same strategy pair), so both mass fluxes at least HLL's. u*, sigma* single-valued.
-  for (const auto& pb : test::random_problems(2203, kProblems)) {
+  // same strategy pair), so both mass fluxes at least HLL's.
+  for (const auto& pb : test::random_problems(2203, test::kProblems)) {
     const State &l = pb.left, &r = pb.right;
     const Material &ml = *pb.left_material, &mr = *pb.right_material;
     const RiemannResult q = rusanov(l, r, ml, mr, WaveSpeeds::paper);
@@ -78,7 +38,6 @@ TEST(Rusanov, OneSpeedAboutTheMeanAtLeastTheSignalSpeedsAndHlls) {
     const double ulp = 2 * test::kEps * (std::abs(u_bar) + s);
     EXPECT_LE(q.lambda_left, h.lambda_left + ulp) << pb.describe();
     EXPECT_GE(q.lambda_right, h.lambda_right - ulp) << pb.describe();
-    EXPECT_EQ(q.sigma_star, q.sigma_star_right);
   }
 }
 
