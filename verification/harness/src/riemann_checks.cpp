@@ -12,6 +12,7 @@
 #include "ep1d/harness/riemann_checks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -178,9 +179,12 @@ constexpr ProblemClass kSolidClasses[] = {
 constexpr ProblemClass kStressClasses[] = {ProblemClass::multi_material, ProblemClass::at_yield,
                                            ProblemClass::pre_stressed, ProblemClass::impact};
 constexpr ProblemClass kFluidClass[] = {ProblemClass::fluid};
-constexpr ProblemClass kAllClasses[] = {
-    ProblemClass::elastic, ProblemClass::at_yield, ProblemClass::pre_stressed, ProblemClass::impact,
-    ProblemClass::release, ProblemClass::multi_material, ProblemClass::fluid};
+/// Every class, in the order of its name table.
+constexpr auto kAllClasses = [] {
+  std::array<ProblemClass, kProblemClassChoices.size()> a{};
+  for (std::size_t k = 0; k < a.size(); ++k) a[k] = kProblemClassChoices[k].value;
+  return a;
+}();
 
 /// n problems cycling over `classes`, ids "<prefix>/<k>".
 std::vector<RiemannProblem> mixed(std::uint64_t seed, std::size_t n, std::span<const ProblemClass> cs,
@@ -844,7 +848,7 @@ RiemannCard verify_riemann(RiemannSubject& subject, const VerifyOptions& o) {
   };
   constexpr double kSpeedBins[] = {50.0, 300.0, 800.0, 1500.0};  // the impact class's closing speeds, m/s
   std::uint64_t ci = 0;
-  for (ProblemClass pc : kProblemClasses) {
+  for (ProblemClass pc : kAllClasses) {
     const std::vector<RiemannProblem> ps = class_problems(pc, o.seed + 77 + 1000 * ++ci, o.accuracy_problems);
     std::vector<RiemannAnswer> answers;
     seconds += timed_solve(subject, ps, answers);

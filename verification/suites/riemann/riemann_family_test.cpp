@@ -96,10 +96,10 @@ TEST(RiemannCheckProblems, CoverEveryClassAndThePlasticAndMultiMaterialCases) {
       EXPECT_GE(plastic, ps.size() / 10) << c.name;  // the jump relations are taken from the precursor's state
     }
   }
-  for (harness::ProblemClass pc : harness::kProblemClasses) {
-    const auto ps = harness::class_problems(pc, 7, 30);
+  for (const auto& pc : choices(harness::ProblemClass{})) {
+    const auto ps = harness::class_problems(pc.value, 7, 30);
     EXPECT_EQ(ps.size(), 30u);
-    for (const auto& p : ps) EXPECT_EQ(p.problem_class, pc);
+    for (const auto& p : ps) EXPECT_EQ(p.problem_class, pc.value);
   }
 }
 

@@ -49,9 +49,6 @@ inline constexpr std::array<Choice<ProblemClass>, 7> kProblemClassChoices{{
 }};
 constexpr std::span<const Choice<ProblemClass>> choices(ProblemClass) noexcept { return kProblemClassChoices; }
 constexpr std::string_view choice_kind(ProblemClass) noexcept { return "problem class"; }
-inline constexpr ProblemClass kProblemClasses[] = {
-    ProblemClass::elastic, ProblemClass::at_yield,       ProblemClass::pre_stressed, ProblemClass::impact,
-    ProblemClass::release, ProblemClass::multi_material, ProblemClass::fluid};
 
 /// One Riemann problem as posed to a solver under test. Materials are carried by value: the
 /// protocol writes them inline, so an external solver needs no table of names.
