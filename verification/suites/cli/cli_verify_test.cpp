@@ -3,6 +3,7 @@
 // the card it must get, ep1d itself as an external command, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "ep1d/harness/riemann_checks.hpp"
+#include "ep1d/harness/riemann_protocol.hpp"
 
 namespace ep1d {
 namespace {
@@ -187,6 +190,19 @@ TEST(CliVerify, ASchemeThatFailsIsReportedWithSceneAndResolution) {
   }
 }
 
+/// A built-in configuration's row in the league table as the library predicts it: it holds the
+/// checks it claims and fails every other (builtin_claims, held to the measurement both ways by
+/// riemann_family_test.cpp), none of them a claimed failure.
+std::string predicted_league_row(RiemannSolverKind solver, WaveSpeeds ws) {
+  const std::vector<std::string> claims = harness::builtin_claims(solver, ws);
+  std::string fails;
+  for (const harness::Check& c : harness::riemann_checks())
+    if (std::find(claims.begin(), claims.end(), c.name) == claims.end())
+      fails += (fails.empty() ? "" : ", ") + std::string(c.name);
+  return "| " + harness::builtin_subject(solver, ws)->name() + " | " + std::to_string(claims.size()) + " / " +
+         std::to_string(harness::riemann_checks().size()) + " | " + (fails.empty() ? "–" : fails) + " |";
+}
+
 TEST(CliVerify, TheLeagueTablePutsBuiltinAndExternalSolversSideBySide) {
   const fs::path d = temp_dir("league");
   const CliResult r = run_cli({"verify", "league", "--solvers", "mhllcep,hllce/plastic-aware", "--external",
@@ -195,11 +211,12 @@ TEST(CliVerify, TheLeagueTablePutsBuiltinAndExternalSolversSideBySide) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;  // no claim of any of them fails
   const auto j = read(d / "league.json");
   ASSERT_EQ(j.at("league").size(), 3u);
-  EXPECT_EQ(j["league"][1]["solver"], "hllce (plastic-aware)");
+  EXPECT_EQ(j["league"][1]["solver"], harness::builtin_subject(RiemannSolverKind::hllce, WaveSpeeds::plastic_aware)->name());
   EXPECT_EQ(j["league"][2]["solver"], "python-hll (external)");
   std::ifstream md(d / "league.md");
   const std::string text((std::istreambuf_iterator<char>(md)), {});
-  EXPECT_NE(text.find("| hllce (plastic-aware) | 10 / 12 | stress-continuity, exact-shock-only |"), std::string::npos) << text;
+  EXPECT_NE(text.find(predicted_league_row(RiemannSolverKind::mhllcep, WaveSpeeds::paper)), std::string::npos) << text;
+  EXPECT_NE(text.find(predicted_league_row(RiemannSolverKind::hllce, WaveSpeeds::plastic_aware)), std::string::npos) << text;
   EXPECT_NE(text.find("| python-hll (external) |"), std::string::npos) << text;
   EXPECT_NE(text.find("σ* impact 800–1500 m/s"), std::string::npos) << text;
   fs::remove_all(d);
