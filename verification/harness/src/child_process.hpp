@@ -1,5 +1,6 @@
 // A child process for the protocols (private to the harness): `sh -c command` with stdin, stdout
-// and stderr on pipes, fed and drained by one poll loop, killed with its process group at a deadline.
+// and stderr on pipes, fed and drained by one poll loop, killed with its process group at a deadline;
+// and the end of its stderr as the protocols' messages quote it.
 #pragma once
 
 #include <fcntl.h>
@@ -118,5 +119,13 @@ class Child {
   bool reaped_ = false;
   int stdin_ = -1, stdout_ = -1, stderr_ = -1;
 };
+
+/// The end of a child's stderr for a message: "; its stderr ends: " and its last `keep` characters
+/// without trailing line ends, or "" when nothing is left.
+inline std::string stderr_note(const std::string& err, std::size_t keep) {
+  std::string tail = err.size() > keep ? err.substr(err.size() - keep) : err;
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  return tail.empty() ? "" : "; its stderr ends: " + tail;
+}
 
 }  // namespace ep1d::harness::detail

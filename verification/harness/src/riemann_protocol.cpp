@@ -211,9 +211,7 @@ class CommandSubject final : public RiemannSubject {
     if (!in_time) why = "no answer within the timeout of " + std::to_string(timeout_) + " s for the batch (the command was killed)";
     else if (!status.empty()) why = "no answer: the command ended (" + status + ") after " + std::to_string(got) + " of " + std::to_string(problems.size()) + " lines";
     else why = "no answer: the command wrote " + std::to_string(got) + " lines for " + std::to_string(problems.size()) + " problems";
-    std::string tail = err.size() > 300 ? err.substr(err.size() - 300) : err;
-    while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
-    if (!tail.empty()) why += "; its stderr ends: " + tail;
+    why += detail::stderr_note(err, 300);
     while (answers.size() < problems.size()) {
       RiemannAnswer a;
       a.error = why;

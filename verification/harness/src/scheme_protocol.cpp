@@ -73,12 +73,10 @@ LevelRunner command_level_runner(std::string command, io::Json scene_doc, std::s
       status = child.wait();
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::string tail = err.size() > 400 ? err.substr(err.size() - 400) : err;
-    while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
-    const std::string stderr_note = tail.empty() ? "" : "; its stderr ends: " + tail;
-    if (!in_time) throw std::runtime_error(where + ": the command did not finish within " + std::to_string(timeout) + " s" + stderr_note);
-    if (!status.empty()) throw std::runtime_error(where + ": the command ended with " + status + stderr_note);
-    if (!fs::exists(out_file)) throw std::runtime_error(where + ": the command wrote no " + out_file.string() + stderr_note);
+    const std::string note = detail::stderr_note(err, 400);
+    if (!in_time) throw std::runtime_error(where + ": the command did not finish within " + std::to_string(timeout) + " s" + note);
+    if (!status.empty()) throw std::runtime_error(where + ": the command ended with " + status + note);
+    if (!fs::exists(out_file)) throw std::runtime_error(where + ": the command wrote no " + out_file.string() + note);
     io::Json j;
     try {
       j = io::read_json_file(out_file.string());
