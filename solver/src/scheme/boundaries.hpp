@@ -81,7 +81,7 @@ template <class Solver, class Speeds, LinearEos E>
 // ---- Beyond a segment end ----------------------------------------------------------------------
 
 /// What lies beyond one end of a segment, two cells deep (layer 0 the first cell outward, layer 1
-/// the second, read only by the four-point weights z4 and z-squared).
+/// the second, read only by the four-point weights z4, z-squared and z-hybrid).
 struct SegmentEnd {
   /// A boundary of a non-periodic domain (its rule applied to own[]), a periodic wrap into the same
   /// material (the real cells other[]), or an interface (4.17)-(4.18) (own[] and other[]).

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -48,6 +49,7 @@ void with_reconstruction(const Options& o, F&& f) {
       case WenoWeights::liu_relative: return f(WenoTag<WenoWeights::liu_relative, V, M>{});
       case WenoWeights::z4: return f(WenoTag<WenoWeights::z4, V, M>{});
       case WenoWeights::z_squared: return f(WenoTag<WenoWeights::z_squared, V, M>{});
+      case WenoWeights::z_hybrid: return f(WenoTag<WenoWeights::z_hybrid, V, M>{});
       case WenoWeights::liu: break;
     }
     return f(WenoTag<WenoWeights::liu, V, M>{});
@@ -242,6 +244,50 @@ void reconstruct(const Medium<E>&, Cells cells, const Segment& seg, const Segmen
   }
 }
 
+/// z-hybrid's shock sensor over one segment (reconstruction.hpp, ZHybrid): the ranges of u and of
+/// sigma = s - p over the segment's cells, and for cell i the blend of its stencil from the largest
+/// neighbour jump among the cells i - reach .. i + reach of the segment (the sensor does not look
+/// across the segment's ends: an interface carries continuous u and sigma, a boundary none).
+class JumpSensor {
+ public:
+  JumpSensor(Cells cells, const Segment& seg) noexcept : cells_(cells), begin_(seg.begin), end_(seg.end) {
+    if (seg.begin == seg.end) return;
+    double u_lo = cells.u[seg.begin], u_hi = u_lo, s_lo = sigma(seg.begin), s_hi = s_lo;
+    for (std::size_t i = seg.begin + 1; i < seg.end; ++i) {
+      u_lo = std::min(u_lo, cells.u[i]);
+      u_hi = std::max(u_hi, cells.u[i]);
+      s_lo = std::min(s_lo, sigma(i));
+      s_hi = std::max(s_hi, sigma(i));
+    }
+    // a field uniform over the material has no jumps to weigh: its jumps count as zero
+    inv_u_ = u_hi > u_lo ? 1.0 / (u_hi - u_lo) : 0.0;
+    inv_s_ = s_hi > s_lo ? 1.0 / (s_hi - s_lo) : 0.0;
+  }
+
+  [[nodiscard]] EP1D_INLINE double blend(std::size_t i) const noexcept {
+    constexpr std::size_t reach = ZHybrid::reach;
+    const std::size_t lo = i - begin_ > reach ? i - reach : begin_;
+    const std::size_t hi = std::min(end_ - 1, i + reach);
+    double jump = 0.0;
+    for (std::size_t j = lo; j < hi; ++j)
+      jump = std::max({jump, std::abs(cells_.u[j + 1] - cells_.u[j]) * inv_u_,
+                       std::abs(sigma(j + 1) - sigma(j)) * inv_s_});
+    return z_hybrid_blend(jump);
+  }
+
+ private:
+  [[nodiscard]] EP1D_INLINE double sigma(std::size_t i) const noexcept { return cells_.s[i] - cells_.p[i]; }
+
+  Cells cells_;
+  std::size_t begin_, end_;
+  double inv_u_ = 0.0, inv_s_ = 0.0;
+};
+
+/// The weights other than z-hybrid read no sensor.
+struct NoSensor {
+  NoSensor(Cells, const Segment&) noexcept {}
+};
+
 /// WENO3 over the segment's padded stencil (Step 2a), one cell at a time over plain indices: slot k
 /// is cell i, its stencil slots k - 2 .. k + 2 (the three-point weights read k - 1 .. k + 1).
 template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
@@ -265,10 +311,15 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
   // Step 2 (CONVENTIONS.md, "WENO3 on the Lagrangian mesh"): the candidates and ideal weights of
   // the stencil's cell widths, unless the paper's uniform-mesh ones are asked for.
   StencilGeometry geo;
+  // z-hybrid: the shock sensor of the segment (its ranges: one pass over the cells per sweep)
+  constexpr bool hybrid = W == WenoWeights::z_hybrid;
+  const std::conditional_t<hybrid, JumpSensor, NoSensor> sensor(cells, seg);
   for (std::size_t i = seg.begin, k = kPad; i < seg.end; ++i, ++k) {
     const State w = cells.state(i);
     const Arr4 vmm = st.at(k - 2), vm = st.at(k - 1), v0 = st.at(k), vp = st.at(k + 1), vpp = st.at(k + 2);
     if constexpr (!uniform) geo = stencil_geometry<V>(st, k);
+    double blend = 0.0;
+    if constexpr (hybrid) blend = sensor.blend(i);
     State minus, plus;
     if constexpr (prim) {
       // Step 2b-c: component-wise WENO3 in (rho, u, p, s).
@@ -279,7 +330,7 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
         const double kb = b.rho * b.c * b.c;
         noise << z4_noise_floor(b.rho), z4_noise_floor(b.c), z4_noise_floor(kb), z4_noise_floor(kb);
       }
-      const FacePair d = face_increments<W, uniform>(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise, geo);
+      const FacePair d = face_increments<W, uniform>(vm - vmm, v0 - vm, vp - v0, vpp - vp, noise, geo, blend);
       const Arr4 fm = v0 + d.minus, fp = v0 + d.plus;
       minus = State{fm[0], fm[1], fm[2], fm[3]};
       plus = State{fp[0], fp[1], fp[2], fp[3]};
@@ -301,7 +352,7 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
         // dimensionless acoustic amplitudes) for the noise floor
         noise << z4_noise_floor(b.rho), z4_noise_floor(b.rho * b.c * b.c), z4_noise_floor(1.0), z4_noise_floor(1.0);
       }
-      const FacePair f = face_increments<W, uniform>(cm - cmm, -cm, cp, cpp - cp, noise, geo);
+      const FacePair f = face_increments<W, uniform>(cm - cmm, -cm, cp, cpp - cp, noise, geo, blend);
       // Step 2d (4.8): back to Q with R_i, then to primitives with the own EOS.
       minus = primitive(m, Arr4(v0 + b.from_characteristic(f.minus)));
       plus = primitive(m, Arr4(v0 + b.from_characteristic(f.plus)));
@@ -312,15 +363,15 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
         // precursor plateau deficit, verification/suites/scheme/convergence_test.cpp).
         const double ns = z4_noise_floor(b.rho * b.c * b.c);
         if constexpr (uniform && four) {
-          minus.s = four_point<W>(vp[3], v0[3], vm[3], vmm[3], ns);
-          plus.s = four_point<W>(vm[3], v0[3], vp[3], vpp[3], ns);
+          minus.s = four_point<W>(vp[3], v0[3], vm[3], vmm[3], ns, blend);
+          plus.s = four_point<W>(vm[3], v0[3], vp[3], vpp[3], ns, blend);
         } else if constexpr (uniform) {
           minus.s = weno3<W>(vp[3], v0[3], vm[3]);
           plus.s = weno3<W>(vm[3], v0[3], vp[3]);
         } else {
           // the raw differences of Q, of which lane 3 is s's
           const FacePair fs =
-              face_increments<W, false>(vm - vmm, v0 - vm, vp - v0, vpp - vp, Arr4::Constant(ns), geo);
+              face_increments<W, false>(vm - vmm, v0 - vm, vp - v0, vpp - vp, Arr4::Constant(ns), geo, blend);
           minus.s = v0[3] + fs.minus[3];
           plus.s = v0[3] + fs.plus[3];
         }

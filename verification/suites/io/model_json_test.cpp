@@ -50,7 +50,7 @@ TEST(ModelJson, OptionsRecordEveryChoiceByName) {
   EXPECT_EQ(o.at("riemann"), "mhllcep");
   EXPECT_EQ(o.at("wave_speeds"), "paper");
   EXPECT_EQ(o.at("reconstruction"), "weno3");
-  EXPECT_EQ(o.at("weights"), "z-squared");
+  EXPECT_EQ(o.at("weights"), "z-hybrid");
   EXPECT_EQ(o.at("variables"), "characteristic");
   EXPECT_EQ(o.at("time"), "ssprk3");
   EXPECT_EQ(o.at("cfl"), 0.5);

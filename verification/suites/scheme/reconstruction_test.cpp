@@ -343,6 +343,71 @@ TEST(Weno3ZSquared, FourFieldIncrementsMatchTheScalarReference) {
                             978);
 }
 
+// ---- z-hybrid: z4 blended into z-squared by the shock sensor (reconstruction.hpp, weno3_zhybrid) --
+
+TEST(Weno3ZHybrid, TheBlendsEndsAreZ4AndZSquared) {
+  // b = 0 is z4 and b = 1 is z-squared, the same factors combined the same way: equal to round-off
+  // of the data (the scalar references order their operations differently; 16 eps as elsewhere).
+  std::mt19937_64 rng(979);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = std::pow(10.0, 17.0 * (0.5 * uni(rng) + 0.5) - 8.0);
+    double u[4];
+    for (double& v : u) v = scale * uni(rng);
+    const double n = z4_noise_floor(scale), mag = 2.0 * scale;
+    ASSERT_NEAR(weno3_zhybrid(u[0], u[1], u[2], u[3], n, 0.0), weno3_z4(u[0], u[1], u[2], u[3], n), 16 * test::kEps * mag);
+    ASSERT_NEAR(weno3_zhybrid(u[0], u[1], u[2], u[3], n, 1.0), weno3_zsq(u[0], u[1], u[2], u[3], n), 16 * test::kEps * mag);
+  }
+}
+
+TEST(Weno3ZHybrid, ScaleInvariantAndExactOnLinearAndUniformDataAtEveryBlend) {
+  for (double b : {0.0, 0.3, 1.0})
+    scale_invariant_and_exact_on_linear_data(
+        [b](double u0, double u1, double u2, double u3, double n) { return weno3_zhybrid(u0, u1, u2, u3, n, b); });
+}
+
+TEST(Weno3ZHybrid, FourFieldIncrementsMatchTheScalarReference) {
+  for (double b : {0.0, 0.3, 1.0})
+    four_field_matches_scalar([b](double u0, double u1, double u2, double u3, double n) { return weno3_zhybrid(u0, u1, u2, u3, n, b); },
+                              [b](const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp, const Arr4& n) {
+                                return four_point_increments<WenoWeights::z_hybrid>(qm, q0, q1, qp, n, b);
+                              },
+                              980);
+}
+
+TEST(Weno3ZHybrid, TheBlendRisesSmoothlyBetweenItsThresholds) {
+  // b(J) = smoothstep on [lo, hi]: 0 up to lo (smooth data, z4), 1 from hi (a strong jump,
+  // z-squared), continuous and non-decreasing between, so that a stencil drifting across the
+  // threshold changes its weights continuously.
+  EXPECT_EQ(z_hybrid_blend(0.0), 0.0);
+  EXPECT_EQ(z_hybrid_blend(ZHybrid::lo), 0.0);
+  EXPECT_EQ(z_hybrid_blend(ZHybrid::hi), 1.0);
+  EXPECT_EQ(z_hybrid_blend(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(z_hybrid_blend(0.5 * (ZHybrid::lo + ZHybrid::hi)), 0.5);
+  double last = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double b = z_hybrid_blend(ZHybrid::lo + (ZHybrid::hi - ZHybrid::lo) * k / 1000.0);
+    EXPECT_GE(b, last);
+    EXPECT_LE(b - last, 2e-3);  // the slope of smoothstep is at most 1.5: 1.5e-3 a step
+    last = b;
+  }
+}
+
+TEST(Weno3ZHybrid, ThirdOrderAtAFaceCentredExtremumWhereTheSensorIsQuiet) {
+  // On smooth data below the sensor's threshold (b = 0) the weights are z4's: third order in the max
+  // norm at the extremum where z-squared is second (Weno3ZSquared.SecondOrderAtAFaceCentredExtremum
+  // AsDeclared). Measured 3.00; bound 2.8.
+  const auto err = [](int n) {
+    double e = 0.0;
+    const auto u = [&](int i) { return sine_average(((i % n) + n) % n, n, 1.0, 0.0); };
+    for (int i = 0; i < n; ++i)
+      e = std::max(e, std::abs(weno3_zhybrid(u(i - 1), u(i), u(i + 1), u(i + 2), 0.0, 0.0) -
+                               std::sin(2 * std::numbers::pi * (i + 1.0) / n)));
+    return e;
+  };
+  EXPECT_GT(std::log2(err(256) / err(512)), 2.8);
+}
+
 // ---- WENO3 on a non-uniform mesh (StencilGeometry; CONVENTIONS.md, "WENO3 on the Lagrangian mesh")
 
 TEST(Weno3Mesh, IdealWeightsAreExactForQuadraticsOnAnyMesh) {
@@ -411,6 +476,8 @@ TEST(Weno3Mesh, EqualWidthsGiveTheUniformCombination) {
           face_increments<WenoWeights::z4, false>(qm, q0, q1, qp, noise, g), "z4");
     check(face_increments<WenoWeights::z_squared, true>(qm, q0, q1, qp, noise, g),
           face_increments<WenoWeights::z_squared, false>(qm, q0, q1, qp, noise, g), "z-squared");
+    check(face_increments<WenoWeights::z_hybrid, true>(qm, q0, q1, qp, noise, g, 0.4),
+          face_increments<WenoWeights::z_hybrid, false>(qm, q0, q1, qp, noise, g, 0.4), "z-hybrid");
   }
 }
 

@@ -5,9 +5,12 @@
 // (4.19)-(4.21), CFL 0.5) with three exceptions:
 // - the WENO3 weights: the paper's Liu et al. 2018 indicators (`liu`, absolute eps = 1e-6) leave
 //   the characteristic acoustic amplitudes (~1e-3) nearly linear, and the scheme converges to wrong
-//   elastic precursors; the four-point z4 weights fix those but ring behind strong plastic shocks
-//   and unload the plastic zone inside the yield surface. The default `z-squared` converges on the
-//   scene families (verification/families) and is second order on smooth data;
+//   elastic precursors; the four-point z4 weights fix those and are third order on smooth data, but
+//   ring behind strong plastic shocks and unload the plastic zone inside the yield surface;
+//   `z-squared` does not ring there but is second order on smooth data. The default `z-hybrid` is z4
+//   with z-squared's indicator where a stencil crosses a jump that is strong for its material
+//   (scheme/reconstruction.hpp, ZHybrid): third order on smooth data, and on the scene families
+//   (verification/families) it meets the criteria on more members than either;
 // - the WENO3 mesh coefficients (`cell-widths`: the paper's uniform-mesh ones are second order on
 //   the Lagrangian mesh, whose widths follow the density) and
 // - the stress update (`average-rate`: (4.15) with the covariance term of the cell's volume average
@@ -55,14 +58,15 @@ inline constexpr std::array<Choice<Reconstruction>, 2> kReconstructions{{
 constexpr std::span<const Choice<Reconstruction>> choices(Reconstruction) noexcept { return kReconstructions; }
 constexpr std::string_view choice_kind(Reconstruction) noexcept { return "reconstruction"; }
 
-enum class WenoWeights { js, z, liu, liu_relative, z4, z_squared };
-inline constexpr std::array<Choice<WenoWeights>, 6> kWenoWeights{{
+enum class WenoWeights { js, z, liu, liu_relative, z4, z_squared, z_hybrid };
+inline constexpr std::array<Choice<WenoWeights>, 7> kWenoWeights{{
     {"js", WenoWeights::js, "Jiang-Shu: alpha_k = d_k/(eps + beta_k)^2, eps = 1e-6"},
     {"z", WenoWeights::z, "Don-Borges 2013 WENO-Z: alpha_k = d_k (1 + tau/(beta_k + eps)), eps = 1e-40; SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.7-2.4, Linf down to 0.9 at the extrema)"},
     {"liu", WenoWeights::liu, "Liu-Shen-Chen-Zeng 2018 indicators, alpha_k = d_k/beta_k, eps = 1e-6 (paper ref. [13]; the paper's configuration): third order on smooth data in characteristic variables (in primitive ones eps is negligible against p ~ 1e12 Pa and the weights leave their ideal values at extrema: Linf orders ~2.1 on the accuracy scene); converges to wrong elastic precursors (eps absolute against characteristic amplitudes ~1e-3)"},
     {"liu-relative", WenoWeights::liu_relative, "liu indicators with eps = 1e-6 (q0^2 + q1^2): scale-invariant (weights from the data's shape only); second order at face-centred extrema of smooth data"},
     {"z4", WenoWeights::z4, "ep1d's four-point weights: WENO-Z form, power 2, tau = squared third difference of the 4 cells about the face, floor 1e-2 of their squared differences (scale-invariant; third order at critical points)"},
     {"z-squared", WenoWeights::z_squared, "z4's form and floor with the WENO3-Z tau = |beta0 - beta1|: no ringing behind strong plastic shocks (yield deficit 2e-3 where z4 leaves 0.45); SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.8-2.5, Linf down to 0.6 at the extrema)"},
+    {"z-hybrid", WenoWeights::z_hybrid, "z4's weights, blended into z-squared's where the cells i-6..i+6 have a neighbour jump in u or sigma of 3-10 % of its range over the material or more (a strong shock): third order on smooth data (accuracy scene: L1 rho 1.3e-7 at N = 400, as z4); z-squared's one-sided weights through strong shocks (the default)"},
 }};
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }
@@ -108,7 +112,7 @@ struct Options {
   RiemannSolverKind riemann = RiemannSolverKind::mhllcep;
   WaveSpeeds wave_speeds = WaveSpeeds::paper;
   Reconstruction reconstruction = Reconstruction::weno3;
-  WenoWeights weights = WenoWeights::z_squared;
+  WenoWeights weights = WenoWeights::z_hybrid;
   ReconVariables variables = ReconVariables::characteristic;
   WenoMesh mesh = WenoMesh::cell_widths;
   TimeIntegrator time = TimeIntegrator::ssprk3;

@@ -10,9 +10,9 @@
 // MODEL.md section 7 (time step from min_i dx_i / c_i; no allocation in the step loop).
 //
 // Named choices (core/options.hpp): Riemann solver and wave speeds; reconstruction first-order /
-// weno3 with weights js / z / liu / liu-relative / z4 / z-squared in characteristic, characteristic-s
-// or primitive variables, on uniform-mesh or cell-width coefficients; time ssprk3 / euler; stress
-// update rate (4.15) / average-rate ((4.15) with the volume average's covariance term).
+// weno3 with weights js / z / liu / liu-relative / z4 / z-squared / z-hybrid in characteristic,
+// characteristic-s or primitive variables, on uniform-mesh or cell-width coefficients; time ssprk3 /
+// euler; stress update rate (4.15) / average-rate ((4.15) with the volume average's covariance term).
 // Boundaries (scene.hpp): periodic, piston, wall, free, transmissive.
 //
 // Choices the paper leaves open, made here (each documented where it is implemented):

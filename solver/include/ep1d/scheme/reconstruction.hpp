@@ -6,7 +6,8 @@
 // variants, their eps and powers), section 2 item 13 ((3.3) row 4 corrected; eigenvectors checked
 // numerically, never trusted as printed: verification/suites/scheme/reconstruction_test.cpp). The `z4` weights
 // (weno3_z4) are ep1d's own, after Borges, Carmona, Costa & Don (2008, WENO-Z) and Baeza, Buerger,
-// Mulet & Zorio (2024, arXiv:2402.02300: an extra node used only in the weights).
+// Mulet & Zorio (2024, arXiv:2402.02300: an extra node used only in the weights); `z-squared` and
+// `z-hybrid` (weno3_zsq, weno3_zhybrid) are built on them (MODEL.md section 4).
 //
 // Q = (rho, rho u, rho E, s) with E = e + u^2/2 (MODEL.md section 1). The eigenvectors are built in
 // the primitive variables V = (rho, u, p, s), where the system is (MODEL.md 2.13)
@@ -32,9 +33,13 @@ namespace ep1d::scheme {
 
 /// u_{i+1/2}^- from (u_{i-1}, u_i, u_{i+1}); the mirror (u_{i+1}, u_i, u_{i-1}) gives u_{i-1/2}^+.
 /// Candidates p0 = (3u_i - u_{i-1})/2, p1 = (u_i + u_{i+1})/2, ideal weights d0 = 1/3, d1 = 2/3.
+/// The four-point weights (z4, z-squared, z-hybrid) by tag: they read u_{i+2} (and u_{i-2}) too.
+template <WenoWeights W>
+inline constexpr bool kFourPoint = W == WenoWeights::z4 || W == WenoWeights::z_squared || W == WenoWeights::z_hybrid;
+
 template <WenoWeights W>
 [[nodiscard]] inline double weno3(double um, double u0, double up) noexcept {
-  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point<W>");
+  static_assert(!kFourPoint<W>, "four-point weights: four_point<W>");
   constexpr double d0 = 1.0 / 3.0, d1 = 2.0 / 3.0;
   const double p0 = 0.5 * (3.0 * u0 - um);
   const double p1 = 0.5 * (u0 + up);
@@ -148,6 +153,60 @@ struct Z4 {
   return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
 }
 
+/// WENO3 with hybrid four-point weights (`z-hybrid`): z4's weights in smooth data, z-squared's at a
+/// strong jump, blended by a shock sensor read off the cells (not off the reconstructed field):
+///   g_k = (1 - b) g_k(z4) + b g_k(z-squared),   alpha_k = d_k g_k,
+///   b = smoothstep((J - lo) / (hi - lo)),   J = max over the jumps between neighbouring cells
+///   i-6 .. i+6 of |u_{j+1} - u_j| / range(u) and |sigma_{j+1} - sigma_j| / range(sigma),
+/// the ranges taken over the cells of the material (the segment). Why this separates the two cases
+/// z4 and z-squared cannot tell apart from four cells (ZHybrid below):
+///  - smooth data resolved by N cells per feature have neighbour jumps of O(1/N) of the field's
+///    range (a sine over the domain: pi/N, 0.06 at N = 50): below lo from N ~ 100 on, so the smooth
+///    accuracy scene gets z4 and its third order (L1 rho 1.3e-7 at N = 400 against z-squared's 9.5e-6);
+///  - a captured shock that dominates its material's field has jumps of a third of the range or more
+///    in the cells of its transition: z-squared's one-sided weights there and `reach` cells either
+///    side, so that the post-shock ringing that unloads a plastic zone stays z-squared's (with reach
+///    3, z4 four cells behind the shock let steel onto nickel at 300 m/s reach a worst plateau error
+///    of 8.3e-4 at N = 3200, rising with N; with 6, 1.5e-5);
+///  - a jump small against the material's range (an elastic precursor ahead of a plastic shock) gets
+///    z4, which converges to its plateau where z-squared smears it.
+/// Measured on the scene families (verification/families, the full tier: N = 400 ... 3200): 21 of
+/// 39 members meet every criterion, as with z-squared (not the same 21: z-hybrid converges the
+/// pre-stressed lead-tungsten and lead-beryllium separation plateaus, 1.9e-5 and 1.8e-3 against
+/// 1.4e-3 and 5.2e-3, and is 1.5-1.7x z-squared's worst plateau error behind the 1000 m/s shocks into
+/// beryllium); geometric mean of the worst plateau error 6.9e-5 against 7.3e-5; L1 orders of u and
+/// sigma higher on every impact member (0.80 -> 0.84 on the elastic ones). The thresholds were
+/// chosen on that family (at N = 400 ... 1600) and the accuracy scene: lo = 0.02 loses third order
+/// there until N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the
+/// sense of z4 (it compares a stencil with its material), but it is invariant under the fields' units
+/// and offsets.
+struct ZHybrid {
+  static constexpr double lo = 0.03;  ///< J from which z-squared's factors enter
+  static constexpr double hi = 0.1;   ///< J from which they are used alone
+  static constexpr int reach = 6;     ///< the sensor reads the cells i - reach .. i + reach
+};
+
+/// z-hybrid's blend b from the stencil's largest relative jump J (ZHybrid).
+[[nodiscard]] constexpr double z_hybrid_blend(double jump) noexcept {
+  const double t = std::clamp((jump - ZHybrid::lo) / (ZHybrid::hi - ZHybrid::lo), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+[[nodiscard]] inline double weno3_zhybrid(double um, double u0, double up, double upp, double noise,
+                                          double blend) noexcept {
+  const double q0 = u0 - um, q1 = up - u0, q2 = upp - up;
+  const double t = q2 - 2.0 * q1 + q0;
+  const double floor = Z4::kappa * (q0 * q0 + q1 * q1 + q2 * q2) + noise + Z4::eps;
+  const auto g = [&](double tau, double beta) {
+    const double r = tau / (beta + floor);
+    return 1.0 + r * r;
+  };
+  const double tz = t * t, ts = std::abs(q0 * q0 - q1 * q1);
+  const double g0 = (1.0 - blend) * g(tz, q0 * q0) + blend * g(ts, q0 * q0);
+  const double g1 = (1.0 - blend) * g(tz, q1 * q1) + blend * g(ts, q1 * q1);
+  return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
+}
+
 /// Four fields at once (the characteristic or primitive components of one cell), for the sweeps.
 using Arr4 = Eigen::Array<double, 4, 1>;
 
@@ -206,7 +265,7 @@ struct WeightFactors {
 /// weno3<W> (which stays the scalar reference: reconstruction_test compares the two).
 template <WenoWeights W>
 [[nodiscard]] EP1D_INLINE WeightFactors weno3_factors(const Arr4& q0, const Arr4& q1) noexcept {
-  static_assert(W != WenoWeights::z4 && W != WenoWeights::z_squared, "four-point weights: four_point_factors<W>");
+  static_assert(!kFourPoint<W>, "four-point weights: four_point_factors<W>");
   if constexpr (W == WenoWeights::z) {
     // Don-Borges 2013 WENO-Z, eps = 1e-40: alpha_k = d_k (1 + tau / (beta_k + eps)).
     constexpr double eps = 1e-40;
@@ -240,11 +299,20 @@ template <WenoWeights W>
 /// The four-point weights' factors (weno3_z4 and weno3_zsq are the scalar references), from the
 /// differences qm = u_{i-1} - u_{i-2}, q0, q1 and qp = u_{i+2} - u_{i+1}, and each field's noise
 /// floor (z4_noise_floor). z4: each face has its own tau (the four cells about it); z-squared: both
-/// faces share tau = |q0^2 - q1^2|. The betas are shared, swapped.
+/// faces share tau = |q0^2 - q1^2|; z-hybrid: the two factors blended by `blend` (weno3_zhybrid; the
+/// others ignore it). The betas are shared, swapped.
 template <WenoWeights W>
 [[nodiscard]] EP1D_INLINE WeightFactors four_point_factors(const Arr4& qm, const Arr4& q0, const Arr4& q1,
-                                                           const Arr4& qp, const Arr4& noise) noexcept {
-  static_assert(W == WenoWeights::z4 || W == WenoWeights::z_squared);
+                                                           const Arr4& qp, const Arr4& noise,
+                                                           double blend = 0.0) noexcept {
+  static_assert(kFourPoint<W>);
+  if constexpr (W == WenoWeights::z_hybrid) {
+    const WeightFactors z = four_point_factors<WenoWeights::z4>(qm, q0, q1, qp, noise);
+    if (blend <= 0.0) return z;
+    const WeightFactors q = four_point_factors<WenoWeights::z_squared>(qm, q0, q1, qp, noise);
+    const double a = 1.0 - blend;
+    return {a * z.p0 + blend * q.p0, a * z.p1 + blend * q.p1, a * z.m0 + blend * q.m0, a * z.m1 + blend * q.m1};
+  }
   const Arr4 b0 = q0 * q0, b1 = q1 * q1;
   const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
   Arr4 tm, tp;
@@ -285,31 +353,30 @@ template <WenoWeights W>
 /// As weno3_increments, with four-point weights (qm, qp: the outer differences; see four_point_factors).
 template <WenoWeights W>
 [[nodiscard]] EP1D_INLINE FacePair four_point_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
-                                                         const Arr4& noise) noexcept {
-  return combine_uniform(four_point_factors<W>(qm, q0, q1, qp, noise), q0, q1);
+                                                         const Arr4& noise, double blend = 0.0) noexcept {
+  return combine_uniform(four_point_factors<W>(qm, q0, q1, qp, noise, blend), q0, q1);
 }
 
-/// The four-point weights (z4, z-squared) by tag.
-template <WenoWeights W>
-inline constexpr bool kFourPoint = W == WenoWeights::z4 || W == WenoWeights::z_squared;
-
 /// Both faces of cell i, any weights, with or without the stencil's geometry: the sweeps' entry point.
-/// qm and qp are read by the four-point weights only.
+/// qm and qp are read by the four-point weights only, `blend` by z-hybrid only.
 template <WenoWeights W, bool Uniform>
 [[nodiscard]] EP1D_INLINE FacePair face_increments(const Arr4& qm, const Arr4& q0, const Arr4& q1, const Arr4& qp,
-                                                   const Arr4& noise, const StencilGeometry& g) noexcept {
+                                                   const Arr4& noise, const StencilGeometry& g,
+                                                   double blend = 0.0) noexcept {
   WeightFactors f;
-  if constexpr (kFourPoint<W>) f = four_point_factors<W>(qm, q0, q1, qp, noise);
+  if constexpr (kFourPoint<W>) f = four_point_factors<W>(qm, q0, q1, qp, noise, blend);
   else f = weno3_factors<W>(q0, q1);
   if constexpr (Uniform) return combine_uniform(f, q0, q1);
   else return combine(f, q0, q1, g);
 }
 
 template <WenoWeights W>
-[[nodiscard]] inline double four_point(double um, double u0, double up, double upp, double noise) noexcept {
+[[nodiscard]] inline double four_point(double um, double u0, double up, double upp, double noise,
+                                       double blend = 0.0) noexcept {
   static_assert(kFourPoint<W>);
   if constexpr (W == WenoWeights::z4) return weno3_z4(um, u0, up, upp, noise);
-  else return weno3_zsq(um, u0, up, upp, noise);
+  else if constexpr (W == WenoWeights::z_squared) return weno3_zsq(um, u0, up, upp, noise);
+  else return weno3_zhybrid(um, u0, up, upp, noise, blend);
 }
 
 /// Both face values of cell i from (u_{i-1}, u_i, u_{i+1}), four fields at a time.
