@@ -9,10 +9,13 @@
 import json,sys
 fam_path, full_json, fast_json = sys.argv[1:4]
 fam=json.load(open(fam_path))
-REASON_SHOCK=("behind a strong plastic or overdriven shock the post-shock ringing of the captured shock unloads the plastic zone "
-  "elastically: the yield deficit is the ringing's density overshoot times (4/3) mu / (2 Y0 / 3) (up to ~1e3 for these metals), "
-  "does not fall with N and is seen with every WENO3 weight (z-squared, the default, has the smallest measured; z4 up to 0.85, liu 0.14); "
-  "the sigma, u and rho plateaus follow it through p")
+REASON_SHOCK=("behind a strong plastic or overdriven shock the passage of the captured shock leaves each cell a small density "
+  "overshoot (~1e-4) that relaxes elastically and unloads the plastic zone: the yield deficit is that overshoot times (4/3) mu / "
+  "(2 Y0 / 3) (up to ~1e3 for these metals). It is an imprint set by the shock's phase against the mesh (an odd-even pattern in "
+  "rho and s_xx at constant sigma and u), frozen in the Lagrangian frame (a material mode: zero speed, no numerical diffusion); "
+  "it does not fall with N, and is the same with every Riemann solver (the exact one included), first-order Godunov, CFL 0.2 "
+  "and every WENO3 weight (z-hybrid and z-squared the smallest measured; z4 up to 0.85, liu 0.14); the sigma, u and rho "
+  "plateaus follow it through p")
 REASON_FAN=("the state between an elastic and a plastic release fan, on the yield surface: the captured fans overshoot the "
   "elastic limit by ~1e-3 of the yield value before the plastic fan (not diagnosed further)")
 REASON_ORDER=("fitted L1 order of a problem of elastic jumps and a contact (elastic-only, or just above the elastic "

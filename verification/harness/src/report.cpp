@@ -225,10 +225,11 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     return FamilyConfig{std::move(label), variant_sets(variant, "variant"), full};
   };
   const std::vector<FamilyConfig> cfgs = {
-      config("default (MHLLCEP, z-squared weights)", "default", true),
+      config("default (MHLLCEP, z-hybrid weights)", "default", true),
       config("the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", "paper", false),
-      config("HLLCE (z-squared weights)", "hllce", false),
+      config("HLLCE (z-hybrid weights)", "hllce", false),
       config("MHLLCEP, z4 weights", "mhllcep-z4", false),
+      config("MHLLCEP, z-squared weights (the default before z-hybrid)", "mhllcep-z-squared", false),
   };
   const fs::path dir = fs::path(spec.scenes_dir).parent_path() / "families";
   std::vector<fs::path> files;
@@ -381,7 +382,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       acc_study("characteristic, liu weights (the paper's configuration), ref N=2000", "table", "mhllcep-liu"),
       acc_study("characteristic, z4 weights, ref N=2000", "table", "mhllcep-z4"),
       acc_study("primitive, liu weights, ref N=8000", "table-8000", "mhllcep-primitive-liu"),
-      acc_study("characteristic, z-squared weights (the default), ref N=2000", "table", "default"),
+      acc_study("characteristic, z-hybrid weights (the default), ref N=2000", "table", "default"),
+      acc_study("characteristic, z-squared weights, ref N=2000", "table", "mhllcep-z-squared"),
   };
 
   // 1b. Every field to N = 1600 against an integer-ratio reference (N = 6400), with the reference's
@@ -392,7 +394,8 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
       acc_study("the paper's scheme as printed: liu weights, uniform-mesh coefficients, rate form (4.15)", "smooth-1600", "paper"),
       acc_study("primitive variables (p of a cell the average of p), z4 weights", "smooth-1600", "mhllcep-primitive-z4"),
       acc_study("primitive-eos (p of a cell the EOS of its averages), z4 weights", "smooth-1600", "mhllcep-primitive-eos-z4"),
-      acc_study("the default (z-squared weights)", "smooth-1600", "default"),
+      acc_study("the default (z-hybrid weights)", "smooth-1600", "default"),
+      acc_study("characteristic, z-squared weights", "smooth-1600", "mhllcep-z-squared"),
   };
 
   // 2. Scheme-level studies: every scene whose card puts it in the scheme-level section, on its
@@ -457,8 +460,9 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
           " WENO3 (liu weights) is the configuration that reproduces the paper's table (MODEL.md 2.9); the paper's own"
           " configuration, characteristic variables (paper 4.1.1) with the liu weights, is shown too, with ep1d's"
           " four-point weights (`scheme.weights=z4`: third order here, but ringing behind strong plastic shocks:"
-          " families.md), and with the default weights (`z-squared`: converged plateaus on every impact, SECOND order"
-          " on this smooth problem, with errors 100-200 times z4's at N = 400-800 — the price of the families). All"
+          " families.md), with the `z-squared` weights (one-sided through strong shocks, but SECOND order on this"
+          " smooth problem, with errors 100-200 times z4's at N = 400-800), and with the default weights (`z-hybrid`:"
+          " z4 where no stencil crosses a strong jump, so z4's errors here; z-squared's weights at strong shocks). All"
           " with the default cell-width coefficients and average-rate stress update (solver/CONVENTIONS.md); the"
           " paper's scheme as printed is in the section below.\n\n";
     // The paper's figures: the accuracy scene's card (verification/scenes/cards/accuracy.json).

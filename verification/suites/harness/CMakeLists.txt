@@ -65,6 +65,7 @@ ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 smooth "convergence;slow" 600 
 ep1d_accuracy_ladder(smooth-z4-uniform-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
 ep1d_accuracy_ladder(smooth-z4-rate-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
 ep1d_accuracy_ladder(smooth-default-3200 smooth "convergence;slow" 600)
+ep1d_accuracy_ladder(smooth-z-squared-3200 smooth "convergence;slow" 600 --set scheme.weights=z-squared)
 ep1d_accuracy_ladder(smooth-z-3200 smooth "convergence;slow" 600 --set scheme.weights=z)
 ep1d_accuracy_ladder(smooth-hllce-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
 ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
@@ -79,7 +80,7 @@ set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 ac
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
     accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200
     accuracy_smooth-z4-primitive-eos-3200 accuracy_smooth-z4-uniform-3200
-    accuracy_smooth-z4-rate-3200 accuracy_smooth-default-3200)
+    accuracy_smooth-z4-rate-3200 accuracy_smooth-default-3200 accuracy_smooth-z-squared-3200)
 list(JOIN EP1D_SMOOTH_FIXTURES ";" EP1D_SMOOTH_FIXTURES)
 
 ep1d_add_gtest(ep1d_table51_tests

@@ -265,12 +265,29 @@ TEST(SmoothOrders, PrimitiveVariablesWithTheEosOfTheAveragesAreSecondOrderAsDecl
   EXPECT_LT(study["fields"]["u"]["L1_order"].back().get<double>(), 2.6);
 }
 
-TEST(SmoothOrders, TheDefaultWeightsAreSecondOrderInL1AsDeclared) {
-  // The default z-squared weights trade smooth accuracy for shock robustness (ep1d list): at a
-  // smooth extremum the Z indicator leaves the ideal weights. Measured L1 orders 1.78-2.50 (N = 50
-  // -> 800), Linf 0.57-2.40 (falling at the extrema). Bounds L1 1.6, Linf 0.4: a regression to first
-  // order in L1 fails.
-  check_design({"smooth-default-3200", 1.6, 0.4, nullptr, 0.0});
+TEST(SmoothOrders, TheDefaultHybridWeightsAreThirdOrder) {
+  // The default z-hybrid weights are z4's wherever no stencil crosses a jump that is strong for its
+  // material (reconstruction.hpp, ZHybrid). On this smooth problem the sensor's jumps are O(1/N) of
+  // the fields' ranges: above its threshold somewhere at N = 50 and 100 (z-squared's errors there),
+  // nowhere from N = 400 on (z4's: L1 rho 1.29e-7 at N = 400). Measured L1 orders 2.57-6.45, Linf
+  // 1.22-9.40 over N = 50 -> 800 (the coarse levels' errors are the sensor's switch, not an
+  // asymptote), and 3.01-3.03 in every field and norm between 400 and 800. Bounds: every level L1
+  // 2.3 and Linf 1.0; the last level L1 and Linf 2.9, so a sensor that fires on resolved smooth data
+  // (z-squared's second order) fails.
+  check_design({"smooth-default-3200", 2.3, 1.0, nullptr, 0.0});
+  const json study = load("accuracy-smooth-default-3200.json");
+  for (const char* f : kSmoothFields) {
+    EXPECT_GE(study["fields"][f]["L1_order"].back().get<double>(), 2.9) << f;
+    EXPECT_GE(study["fields"][f]["Linf_order"].back().get<double>(), 2.9) << f;
+  }
+}
+
+TEST(SmoothOrders, TheZSquaredAndZWeightsAreSecondOrderInL1AsDeclared) {
+  // The z-squared weights trade smooth accuracy for shock robustness (ep1d list): at a smooth
+  // extremum the Z indicator leaves the ideal weights. Measured L1 orders 1.78-2.50 (N = 50 -> 800),
+  // Linf 0.57-2.40 (falling at the extrema). Bounds L1 1.6, Linf 0.4: a regression to first order in
+  // L1 fails.
+  check_design({"smooth-z-squared-3200", 1.6, 0.4, nullptr, 0.0});
   // The WENO-Z weights (the same three-point indicator, power 1): measured L1 1.68-2.43, Linf
   // 0.93-2.27. Bounds L1 1.5, Linf 0.7.
   check_design({"smooth-z-3200", 1.5, 0.7, nullptr, 0.0});

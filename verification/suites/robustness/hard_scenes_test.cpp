@@ -55,7 +55,7 @@ void expect_stable(const StabilityOutcome& o) {
 struct Case {
   const char* scene;
   std::vector<std::string> sets;
-  /// Measured at N = 400 (the scenes' own counts) with the default scheme (z-squared weights,
+  /// Measured at N = 400 (the scenes' own counts) with the default scheme (z-hybrid weights,
   /// cell-width coefficients clipped at the width ratio 1.2, average-rate stress update), rho,
   /// u, p, s_xx, sigma (NaN: the
   /// field is not checked - s_xx in a fluid). The bounds are 1.5x these, with floors of 1e-4
@@ -92,29 +92,29 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, HardScene,
     ::testing::Values(
         // Overdriven impacts: one shock each way (the plastic shock outruns the precursor).
-        Case{"overdriven-al-al", {}, {5.479e-03, 2.198e-03, 4.024e-03, 2.374e-02, 4.133e-03}, {0.0002, 0.0000, 0.0004, 0.0000, 0.0002}},
-        Case{"overdriven-cu-al", {}, {7.603e-04, 2.307e-03, 4.648e-03, 1.647e-02, 4.743e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
+        Case{"overdriven-al-al", {}, {5.478e-03, 2.199e-03, 4.023e-03, 2.378e-02, 4.133e-03}, {0.0002, 0.0000, 0.0002, 0.0000, 0.0002}},
+        Case{"overdriven-cu-al", {}, {7.606e-04, 2.307e-03, 4.648e-03, 1.647e-02, 4.744e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
         // Strong release: elastic precursors and plastic fans into ~4 GPa tension.
-        Case{"separation-cu", {}, {8.119e-03, 3.955e-03, 7.902e-03, 1.529e-02, 8.000e-03}, {0.0233, 0.0000, 0.0031, 0.0000, 0.0000}},
-        // Fluid limit: the piston without strength (no post-shock overshoot with the z-squared weights).
-        Case{"fluid-piston", {}, {6.079e-03, 6.039e-03, 6.038e-03, kNA, 6.038e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"sod", {}, {1.966e-03, 3.432e-03, 1.795e-03, kNA, 1.795e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
-        Case{"toro-1", {}, {1.972e-03, 3.457e-03, 1.799e-03, kNA, 1.799e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
+        Case{"separation-cu", {}, {8.099e-03, 3.944e-03, 7.880e-03, 1.493e-02, 7.973e-03}, {0.0233, 0.0000, 0.0031, 0.0000, 0.0000}},
+        // Fluid limit: the piston without strength (no post-shock overshoot with the default weights).
+        Case{"fluid-piston", {}, {6.056e-03, 6.016e-03, 6.015e-03, kNA, 6.015e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"sod", {}, {1.964e-03, 3.427e-03, 1.796e-03, kNA, 1.796e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
+        Case{"toro-1", {}, {1.970e-03, 3.452e-03, 1.799e-03, kNA, 1.799e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
         // Toro 2 (the 123 problem): with characteristic WENO3 some reconstructed face states of the
         // near-vacuum centre have c^2 <= 0; those nodes fall back to the cell averages
         // (retry_node_first_order in scheme/lagrangian.cpp).
-        Case{"toro-2", {}, {3.645e-03, 1.741e-02, 3.972e-03, kNA, 3.972e-03}, {0.0024, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"toro-2", {"scheme.variables=primitive"}, {3.108e-03, 1.258e-02, 5.366e-03, kNA, 5.366e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"toro-3", {}, {8.104e-04, 2.496e-03, 1.046e-03, kNA, 1.046e-03}, {0.0098, 0.0019, 0.0000, kNA, 0.0000}},
-        Case{"toro-4", {}, {9.017e-04, 2.554e-03, 1.087e-03, kNA, 1.087e-03}, {0.0088, 0.0030, 0.0000, kNA, 0.0000}},
+        Case{"toro-2", {}, {3.672e-03, 1.910e-02, 3.904e-03, kNA, 3.904e-03}, {0.0024, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-2", {"scheme.variables=primitive"}, {3.421e-03, 1.301e-02, 6.099e-03, kNA, 6.099e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-3", {}, {8.124e-04, 2.531e-03, 1.062e-03, kNA, 1.062e-03}, {0.0098, 0.0020, 0.0000, kNA, 0.0000}},
+        Case{"toro-4", {}, {9.039e-04, 2.589e-03, 1.103e-03, kNA, 1.103e-03}, {0.0088, 0.0030, 0.0000, kNA, 0.0000}},
         // Toro 5: the density overshoots by 16.6 % at the contact (the Lagrangian scheme's start-up error of
-        // two colliding shocks; 8 % with the liu weights, the only hard scene the z-squared weights make worse).
-        Case{"toro-5", {}, {2.926e-03, 1.905e-03, 2.085e-03, kNA, 2.085e-03}, {0.1661, 0.0000, 0.0118, kNA, 0.0118}},
+        // two colliding shocks; 8 % with the liu weights, the only hard scene the default weights make worse, as z-squared did).
+        Case{"toro-5", {}, {2.926e-03, 1.906e-03, 2.092e-03, kNA, 2.092e-03}, {0.1660, 0.0000, 0.0117, kNA, 0.0117}},
         // Extreme impedance ratio (~3000): ideal gas against copper. The velocity jump is small (the
-        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 2 % of it (16 % with
+        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 2.7 % of it (2.0 % with z-squared, 16 % with
         // the liu weights). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
-        Case{"gas-drives-copper", {}, {2.336e-06, 1.050e-02, 3.243e-03, 4.646e-03, 4.643e-03}, {0.0000, 0.0202, 0.0000, 0.0000, 0.0000}},
-        Case{"piston-cfl09", {}, {6.768e-03, 6.773e-03, 6.754e-03, 7.809e-03, 6.816e-03}, {0.0012, 0.0000, 0.0049, 0.0000, 0.0000}}),
+        Case{"gas-drives-copper", {}, {2.336e-06, 1.072e-02, 3.243e-03, 4.647e-03, 4.644e-03}, {0.0000, 0.0267, 0.0000, 0.0000, 0.0000}},
+        Case{"piston-cfl09", {}, {6.458e-03, 6.431e-03, 6.447e-03, 6.647e-03, 6.439e-03}, {0.0012, 0.0000, 0.0049, 0.0000, 0.0000}}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string n = p.param.scene;
       if (!p.param.sets.empty()) n += "_primitive";
