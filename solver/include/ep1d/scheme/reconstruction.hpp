@@ -165,19 +165,18 @@ struct Z4 {
 ///    accuracy scene gets z4 and its third order (L1 rho 1.3e-7 at N = 400 against z-squared's 9.5e-6);
 ///  - a captured shock that dominates its material's field has jumps of a third of the range or more
 ///    in the cells of its transition: z-squared's one-sided weights there and `reach` cells either
-///    side, so that the post-shock ringing that unloads a plastic zone stays z-squared's (with reach
-///    3, z4 four cells behind the shock let steel onto nickel at 300 m/s reach a worst plateau error
-///    of 8.3e-4 at N = 3200, rising with N; with 6, 1.5e-5);
+///    side, so that the post-shock ringing that unloads a plastic zone stays z-squared's (a reach of
+///    3 leaves z4 in the first ringing cells behind 300 m/s shocks, whose s_xx plateaus then stop
+///    converging at N = 3200);
 ///  - a jump small against the material's range (an elastic precursor ahead of a plastic shock) gets
 ///    z4, which converges to its plateau where z-squared smears it.
-/// Measured on the scene families (verification/families, the full tier: N = 400 ... 3200): 21 of
-/// 39 members meet every criterion, as with z-squared (not the same 21: z-hybrid converges the
-/// pre-stressed lead-tungsten and lead-beryllium separation plateaus, 1.9e-5 and 1.8e-3 against
-/// 1.4e-3 and 5.2e-3, and is 1.5-1.7x z-squared's worst plateau error behind the 1000 m/s shocks into
-/// beryllium); geometric mean of the worst plateau error 6.9e-5 against 7.3e-5; L1 orders of u and
-/// sigma higher on every impact member (0.80 -> 0.84 on the elastic ones). The thresholds were
-/// chosen on that family (at N = 400 ... 1600) and the accuracy scene: lo = 0.02 loses third order
-/// there until N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the
+/// Measured on the scene families (verification/families, the full tier: N = 400 ... 3200; the
+/// per-member figures and z-squared's beside them are in reports/families.md): 21 of 39 members meet
+/// every criterion, as many as with z-squared but not the same ones (z-hybrid converges the
+/// pre-stressed and separation plateaus better, and is 1.5-1.7x z-squared's worst plateau error
+/// behind the 1000 m/s shocks into beryllium); L1 orders of u and sigma are higher on every impact
+/// member. The thresholds were chosen on that family and the accuracy scene: lo = 0.02 loses third
+/// order there until N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the
 /// sense of z4 (it compares a stencil with its material), but it is invariant under the fields' units
 /// and offsets.
 struct ZHybrid {
@@ -306,26 +305,32 @@ template <WenoWeights W>
                                                            const Arr4& qp, const Arr4& noise,
                                                            double blend = 0.0) noexcept {
   static_assert(kFourPoint<W>);
-  if constexpr (W == WenoWeights::z_hybrid) {
-    const WeightFactors z = four_point_factors<WenoWeights::z4>(qm, q0, q1, qp, noise);
+  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
+  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
+  // x_{i+1/2}^-: candidates with q0 (beta = q0^2) and q1 (beta = q1^2); x_{i-1/2}^+: the mirror,
+  // candidates with q1 (beta = q1^2) and q0 (beta = q0^2).
+  const auto factors = [&](const Arr4& tm, const Arr4& tp) EP1D_LAMBDA_INLINE -> WeightFactors {
+    return {1.0 + (tp / (b0 + fp)).square(), 1.0 + (tp / (b1 + fp)).square(), 1.0 + (tm / (b1 + fm)).square(),
+            1.0 + (tm / (b0 + fm)).square()};
+  };
+  const auto z4 = [&]() EP1D_LAMBDA_INLINE {
+    return factors((q1 - 2.0 * q0 + qm).square(), (qp - 2.0 * q1 + q0).square());
+  };
+  const auto z_squared = [&]() EP1D_LAMBDA_INLINE {
+    const Arr4 t = (b0 - b1).abs();
+    return factors(t, t);
+  };
+  if constexpr (W == WenoWeights::z4) {
+    return z4();
+  } else if constexpr (W == WenoWeights::z_squared) {
+    return z_squared();
+  } else {
+    const WeightFactors z = z4();
     if (blend <= 0.0) return z;
-    const WeightFactors q = four_point_factors<WenoWeights::z_squared>(qm, q0, q1, qp, noise);
+    const WeightFactors q = z_squared();
     const double a = 1.0 - blend;
     return {a * z.p0 + blend * q.p0, a * z.p1 + blend * q.p1, a * z.m0 + blend * q.m0, a * z.m1 + blend * q.m1};
   }
-  const Arr4 b0 = q0 * q0, b1 = q1 * q1;
-  const Arr4 fm = Z4::kappa * (qm * qm + b0 + b1) + noise + Z4::eps, fp = Z4::kappa * (b0 + b1 + qp * qp) + noise + Z4::eps;
-  Arr4 tm, tp;
-  if constexpr (W == WenoWeights::z4) {
-    tm = (q1 - 2.0 * q0 + qm).square();
-    tp = (qp - 2.0 * q1 + q0).square();
-  } else {
-    tm = tp = (b0 - b1).abs();
-  }
-  // x_{i+1/2}^-: candidates with q0 (beta = q0^2) and q1 (beta = q1^2); x_{i-1/2}^+: the mirror,
-  // candidates with q1 (beta = q1^2) and q0 (beta = q0^2).
-  return {1.0 + (tp / (b0 + fp)).square(), 1.0 + (tp / (b1 + fp)).square(), 1.0 + (tm / (b1 + fm)).square(),
-          1.0 + (tm / (b0 + fm)).square()};
 }
 
 /// Both faces of cell i as increments over u_i on a uniform mesh (l = r = 1/2, d0 = 1/3, d1 = 2/3),
