@@ -245,63 +245,29 @@ void reconstruct(const Medium<E>&, Cells cells, const Segment& seg, const Segmen
   }
 }
 
-/// z-hybrid's shock sensor over one segment (reconstruction.hpp, ZHybrid): the ranges of u and of
-/// sigma = s - p over the segment's cells, and for cell i the blend of its stencil from the largest
-/// neighbour jump among the cells i - reach .. i + reach of the segment (the sensor does not look
-/// across the segment's ends: an interface carries continuous u and sigma, a boundary none). The
-/// cells are visited in order (next(), once per cell from the segment's first): a window of the
-/// 2 reach jumps about the cell slides by one jump a cell.
-class JumpSensor {
- public:
-  JumpSensor(Cells cells, const Segment& seg) noexcept : cells_(cells), begin_(seg.begin), end_(seg.end) {
-    if (seg.begin == seg.end) return;
-    double u_lo = cells.u[seg.begin], u_hi = u_lo, s_lo = sigma(seg.begin), s_hi = s_lo;
-    for (std::size_t i = seg.begin + 1; i < seg.end; ++i) {
-      u_lo = std::min(u_lo, cells.u[i]);
-      u_hi = std::max(u_hi, cells.u[i]);
-      s_lo = std::min(s_lo, sigma(i));
-      s_hi = std::max(s_hi, sigma(i));
-    }
-    // a field uniform over the material has no jumps to weigh: its jumps count as zero
-    inv_u_ = u_hi > u_lo ? 1.0 / (u_hi - u_lo) : 0.0;
-    inv_s_ = s_hi > s_lo ? 1.0 / (s_hi - s_lo) : 0.0;
-    // the window of the first cell: the jumps after cells begin - reach .. begin + reach - 1
-    for (std::size_t k = 0; k < kWindow; ++k) window_[k] = jump(begin_ + k);
-    next_ = begin_ + kReach;
+/// z-hybrid's shock sensor over one segment (reconstruction.hpp, ZHybrid): the blend of every
+/// stencil of the segment, from the largest jump between neighbouring cells of the segment in u or
+/// in sigma = s - p, each relative to that field's range over the segment's cells. One pass over the
+/// cells; the sensor does not look across the segment's ends (an interface carries continuous u and
+/// sigma, a boundary none).
+[[nodiscard]] inline double z_hybrid_segment_blend(Cells cells, const Segment& seg) noexcept {
+  if (seg.end - seg.begin < 2) return 0.0;
+  const auto sigma = [&](std::size_t i) { return cells.s[i] - cells.p[i]; };
+  double u_lo = cells.u[seg.begin], u_hi = u_lo, s_lo = sigma(seg.begin), s_hi = s_lo, du = 0.0, ds = 0.0;
+  for (std::size_t i = seg.begin + 1; i < seg.end; ++i) {
+    const double u = cells.u[i], s = sigma(i);
+    u_lo = std::min(u_lo, u);
+    u_hi = std::max(u_hi, u);
+    s_lo = std::min(s_lo, s);
+    s_hi = std::max(s_hi, s);
+    du = std::max(du, std::abs(u - cells.u[i - 1]));
+    ds = std::max(ds, std::abs(s - sigma(i - 1)));
   }
-
-  /// The blend of the next cell (the segment's first on the first call).
-  [[nodiscard]] EP1D_INLINE double next() noexcept {
-    double j = 0.0;
-    for (double w : window_) j = std::max(j, w);
-    for (std::size_t k = 0; k + 1 < kWindow; ++k) window_[k] = window_[k + 1];
-    window_[kWindow - 1] = jump(next_ + kReach);
-    ++next_;
-    return z_hybrid_blend(j);
-  }
-
- private:
-  static constexpr std::size_t kReach = ZHybrid::reach, kWindow = 2 * kReach;
-
-  [[nodiscard]] EP1D_INLINE double sigma(std::size_t i) const noexcept { return cells_.s[i] - cells_.p[i]; }
-  /// The scaled jump between cells j - reach and j - reach + 1 (window slot positions are offset by
-  /// reach so that they stay unsigned), 0 where either is outside the segment.
-  [[nodiscard]] EP1D_INLINE double jump(std::size_t j_plus_reach) const noexcept {
-    if (j_plus_reach < begin_ + kReach || j_plus_reach + 1 >= end_ + kReach) return 0.0;
-    const std::size_t a = j_plus_reach - kReach;
-    return std::max(std::abs(cells_.u[a + 1] - cells_.u[a]) * inv_u_, std::abs(sigma(a + 1) - sigma(a)) * inv_s_);
-  }
-
-  Cells cells_;
-  std::size_t begin_, end_, next_ = 0;
-  double inv_u_ = 0.0, inv_s_ = 0.0;
-  std::array<double, kWindow> window_{};
-};
-
-/// The weights other than z-hybrid read no sensor.
-struct NoSensor {
-  NoSensor(Cells, const Segment&) noexcept {}
-};
+  // a field uniform over the material has no jumps to weigh: its jumps count as zero
+  const double ju = u_hi > u_lo ? du / (u_hi - u_lo) : 0.0;
+  const double js = s_hi > s_lo ? ds / (s_hi - s_lo) : 0.0;
+  return z_hybrid_blend(std::max(ju, js));
+}
 
 /// WENO3 over the segment's padded stencil (Step 2a), one cell at a time over plain indices: slot k
 /// is cell i, its stencil slots k - 2 .. k + 2 (the three-point weights read k - 1 .. k + 1).
@@ -326,15 +292,14 @@ template <LinearEos E, WenoWeights W, ReconVariables V, WenoMesh M>
   // Step 2 (CONVENTIONS.md, "WENO3 on the Lagrangian mesh"): the candidates and ideal weights of
   // the stencil's cell widths, unless the paper's uniform-mesh ones are asked for.
   StencilGeometry geo;
-  // z-hybrid: the shock sensor of the segment (its ranges: one pass over the cells per sweep)
+  // z-hybrid: the blend of the segment's stencils, from its shock sensor (one pass over the cells)
   constexpr bool hybrid = W == WenoWeights::z_hybrid;
-  std::conditional_t<hybrid, JumpSensor, NoSensor> sensor(cells, seg);
+  double blend = 0.0;
+  if constexpr (hybrid) blend = z_hybrid_segment_blend(cells, seg);
   for (std::size_t i = seg.begin, k = kPad; i < seg.end; ++i, ++k) {
     const State w = cells.state(i);
     const Arr4 vmm = st.at(k - 2), vm = st.at(k - 1), v0 = st.at(k), vp = st.at(k + 1), vpp = st.at(k + 2);
     if constexpr (!uniform) geo = stencil_geometry<V>(st, k);
-    double blend = 0.0;
-    if constexpr (hybrid) blend = sensor.next();
     State minus, plus;
     if constexpr (prim) {
       // Step 2b-c: component-wise WENO3 in (rho, u, p, s).

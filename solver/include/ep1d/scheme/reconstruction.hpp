@@ -153,39 +153,39 @@ struct Z4 {
   return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
 }
 
-/// WENO3 with hybrid four-point weights (`z-hybrid`): z4's weights in smooth data, z-squared's at a
-/// strong jump, blended by a shock sensor read off the cells (not off the reconstructed field):
+/// WENO3 with hybrid four-point weights (`z-hybrid`): z4's weights in smooth data, z-squared's in a
+/// material that carries a strong jump, blended by a shock sensor read off the cells (not off the
+/// reconstructed field):
 ///   g_k = (1 - b) g_k(z4) + b g_k(z-squared),   alpha_k = d_k g_k,
-///   b = smoothstep((J - lo) / (hi - lo)),   J = max over the jumps between neighbouring cells
-///   i-6 .. i+6 of |u_{j+1} - u_j| / range(u) and |sigma_{j+1} - sigma_j| / range(sigma),
-/// the ranges taken over the cells of the material (the segment). Why this separates the two cases
-/// z4 and z-squared cannot tell apart from four cells (ZHybrid below):
+///   b = smoothstep((J - lo) / (hi - lo)),   J = max over the neighbouring cells j, j+1 of the
+///   material of |u_{j+1} - u_j| / range(u) and |sigma_{j+1} - sigma_j| / range(sigma),
+/// the ranges taken over the cells of the material (the segment): one blend for the material's
+/// stencils in each stage. Why this separates the two cases z4 and z-squared cannot tell apart from
+/// four cells:
 ///  - smooth data resolved by N cells per feature have neighbour jumps of O(1/N) of the field's
 ///    range (a sine over the domain: pi/N, 0.06 at N = 50): below lo from N ~ 100 on, so the smooth
 ///    accuracy scene gets z4 and its third order (L1 rho 1.3e-7 at N = 400 against z-squared's 9.5e-6);
 ///  - a captured shock that dominates its material's field has jumps of a third of the range or more
-///    in the cells of its transition: z-squared's one-sided weights there and `reach` cells either
-///    side, so that the post-shock ringing that unloads a plastic zone stays z-squared's (a reach of
-///    3 leaves z4 in the first ringing cells behind 300 m/s shocks, whose s_xx plateaus then stop
-///    converging at N = 3200);
-///  - a jump small against the material's range (an elastic precursor ahead of a plastic shock) gets
-///    z4, which converges to its plateau where z-squared smears it.
-/// Measured on the scene families (verification/families, the full tier: N = 400 ... 3200; the
-/// per-member figures and z-squared's beside them are in reports/families.md): 21 of 39 members meet
-/// every criterion, as many as with z-squared but not the same ones (z-hybrid converges the
-/// pre-stressed and separation plateaus better, and is 1.5-1.7x z-squared's worst plateau error
-/// behind the 1000 m/s shocks into beryllium); L1 orders of u and sigma are higher on every impact
-/// member. The thresholds were chosen on that family and the accuracy scene: lo = 0.02 loses third
-/// order there until N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the
-/// sense of z4 (it compares a stencil with its material), but it is invariant under the fields' units
-/// and offsets.
+///    in the cells of its transition: z-squared's one-sided weights in the whole material. Not only
+///    near the shock: z4 anywhere behind a plastic shock feeds a ringing of the captured shock that
+///    grows from round-off over the cells the shock travels and then imprints ~1e-4 of the yield
+///    stress on each cell it passes. A sensor reading the cells i - R .. i + R only delays it: the
+///    s_xx plateaus behind 300 m/s shocks fall to N = 3200 and rise from N = 6400 on with R = 6, from
+///    12800 on with R = 12 (the family's deep tier, verification/families/impacts.json, runs past
+///    N = 3200 for this);
+///  - z-squared also in the release fans of a shocked material, whose edges z4 rings at too (a
+///    sensor of compressive jumps alone: the lead-beryllium separation plateau's error 1.2e-2 instead
+///    of 3.7e-3 at N = 3200).
+/// The per-member figures, with z-squared's beside them, are in reports/families.md. The thresholds
+/// were chosen on the family and the accuracy scene: lo = 0.02 loses third order there until
+/// N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the sense of z4
+/// (it compares a jump with its material), but it is invariant under the fields' units and offsets.
 struct ZHybrid {
   static constexpr double lo = 0.03;  ///< J from which z-squared's factors enter
   static constexpr double hi = 0.1;   ///< J from which they are used alone
-  static constexpr int reach = 6;     ///< the sensor reads the cells i - reach .. i + reach
 };
 
-/// z-hybrid's blend b from the stencil's largest relative jump J (ZHybrid).
+/// z-hybrid's blend b from the material's largest relative jump J (ZHybrid).
 [[nodiscard]] constexpr double z_hybrid_blend(double jump) noexcept {
   const double t = std::clamp((jump - ZHybrid::lo) / (ZHybrid::hi - ZHybrid::lo), 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
