@@ -22,8 +22,8 @@ namespace {
 constexpr std::array<OptionSpec, 11> kOptions{{
     {.name = "json", .help = "JSON instead of a table", .forms = "list"},
     {.name = "out-dir", .value = "DIR", .help = "folder for the scene files", .required = true, .forms = "write"},
-    {.name = "tier", .value = "full|fast",
-     .help = "the family's tier, full (default: every member, to the finest N) or fast (a sample)", .forms = "check"},
+    {.name = "tier", .value = "full|fast|deep",
+     .help = "the family's tier, full (default: every member, to the finest N), fast (a sample) or deep (named members past the full tier's finest N)", .forms = "check"},
     {.name = "member", .value = "PREFIX", .help = "only members whose name starts with PREFIX", .repeatable = true,
      .forms = "check"},
     {.name = "sample", .value = "K", .help = "K members spread evenly over the (selected) family", .forms = "check"},
@@ -79,13 +79,6 @@ int write(const Args& args, const std::vector<harness::FamilyMember>& members) {
 }
 
 int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness::FamilyMember> members) {
-  const auto prefixes = args.values("member");
-  if (!prefixes.empty()) {
-    std::erase_if(members, [&](const harness::FamilyMember& m) {
-      return std::none_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return m.name.starts_with(p); });
-    });
-    if (members.empty()) throw InputError("--member", "no member of family \"" + spec.name + "\" starts with the given prefixes");
-  }
   const std::string tier_name = args.value("tier").value_or("full");
   const auto is_named = [&](const harness::FamilyTier& t) { return t.name == tier_name; };
   if (std::none_of(spec.tiers.begin(), spec.tiers.end(), is_named)) {
@@ -94,7 +87,15 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
                                    did_you_mean(tier_name, spec.tiers, &harness::FamilyTier::name));
   }
   const harness::FamilyTier& tier = spec.tier(tier_name);
-  if (tier.sample > 0) members = harness::sample_members(members, tier.sample);
+  members = harness::tier_members(members, tier);
+  const auto prefixes = args.values("member");
+  if (!prefixes.empty()) {
+    std::erase_if(members, [&](const harness::FamilyMember& m) {
+      return std::none_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return m.name.starts_with(p); });
+    });
+    if (members.empty())
+      throw InputError("--member", "no member of tier \"" + tier.name + "\" of family \"" + spec.name + "\" starts with the given prefixes");
+  }
   if (const auto k = args.value("sample")) members = harness::sample_members(members, parse_count(*k, "--sample"));
   const std::vector<std::size_t> cells = args.value("cells") ? parse_cells(*args.value("cells")) : tier.cells;
   const unsigned threads = args.value("threads") ? static_cast<unsigned>(parse_count(*args.value("threads"), "--threads")) : 2u;

@@ -1,14 +1,19 @@
 #!/usr/bin/python3
-# Records the default scheme's measured shortfalls in a family file, for its full and fast tiers:
+# Records the default scheme's measured shortfalls in a family file, for its full and fast tiers (and
+# its deep tier, when it has one):
 #   ep1d family check F.json --tier full --out full.json; ep1d family check F.json --tier fast --out fast.json
-#   /usr/bin/python3 verification/families/record_shortfalls.py F.json full.json fast.json
+#   ep1d family check F.json --tier deep --out deep.json
+#   /usr/bin/python3 verification/families/record_shortfalls.py F.json full.json fast.json [deep.json]
 # Each miss becomes {tier, member, criterion, bound, measured, reason}: the bound is 1.5x the measured
 # plateau error or yield deficit (room for round-off-level kernel changes that move a shock by a
 # fraction of a cell; the hard scenes use the same margin), or the measured order less 0.05. Review
 # the reasons before committing: they are the explanation the suite prints.
 import json,sys
 fam_path, full_json, fast_json = sys.argv[1:4]
+deep_json = sys.argv[4] if len(sys.argv) > 4 else None
 fam=json.load(open(fam_path))
+if ('deep' in fam['tiers']) != (deep_json is not None):
+    raise SystemExit("the family has a deep tier: pass its check's JSON too" if deep_json is None else "the family has no deep tier")
 REASON_SHOCK=("behind a strong plastic or overdriven shock the passage of the captured shock leaves each cell a small density "
   "overshoot (~1e-4) that relaxes elastically and unloads the plastic zone: the yield deficit is that overshoot times (4/3) mu / "
   "(2 Y0 / 3) (up to ~1e3 for these metals). It is an imprint set by the shock's phase against the mesh (an odd-even pattern in "
@@ -29,7 +34,7 @@ def reason(member, crit, where):
     if crit=='falling': return REASON_FALL
     return REASON_SHOCK
 out=[]
-for tier,path in (('full',full_json),('fast',fast_json)):
+for tier,path in (('full',full_json),('fast',fast_json))+((('deep',deep_json),) if deep_json else ()):
     d=json.load(open(path))
     for m in d['members']:
         if 'study' not in m:

@@ -240,8 +240,12 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
   s.t_end = io::require_positive(r.number("t_end"), r.path("t_end"));
   {
     io::ObjectReader t(r.at("tiers"), r.path("tiers"));
-    for (const char* name : {"full", "fast"}) {
-      if (!t.has(name)) throw InputError(t.path(name), "missing: a family has a full and a fast tier");
+    for (const char* name : {"full", "fast", "deep"}) {
+      const bool optional = std::string_view(name) == "deep";
+      if (!t.has(name)) {
+        if (optional) continue;
+        throw InputError(t.path(name), "missing: a family has a full and a fast tier");
+      }
       io::ObjectReader x(t.at(name), t.path(name));
       FamilyTier tier;
       tier.name = name;
@@ -252,6 +256,14 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
           std::adjacent_find(tier.cells.begin(), tier.cells.end()) != tier.cells.end())
         throw InputError(x.path("cells"), "resolutions must increase strictly");
       if (const io::Json* k = x.find("sample")) tier.sample = count(*k, x.path("sample"));
+      if (const io::Json* ms = x.find("members")) {
+        if (!ms->is_array() || ms->empty()) throw InputError(x.path("members"), "expected a non-empty array of member names");
+        for (std::size_t i = 0; i < ms->size(); ++i) {
+          if (!(*ms)[i].is_string()) throw InputError(io::index_path(x.path("members"), i), "expected a member name");
+          tier.members.push_back((*ms)[i].get<std::string>());
+        }
+        if (tier.sample > 0) throw InputError(x.path("members"), "a tier has a sample or named members, not both");
+      }
       io::ObjectReader c(x.at("criteria"), x.path("criteria"));
       tier.criteria.plateau_max = io::require_positive(c.number("plateau_max"), c.path("plateau_max"));
       tier.criteria.yield_deficit_max = io::require_positive(c.number("yield_deficit_max"), c.path("yield_deficit_max"));
@@ -270,7 +282,9 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
       io::ObjectReader e((*sf)[i], io::index_path(r.path("shortfalls"), i));
       Shortfall x;
       x.tier = e.string("tier");
-      if (x.tier != "full" && x.tier != "fast") throw InputError(e.path("tier"), "expected \"full\" or \"fast\", got \"" + x.tier + "\"");
+      if (std::none_of(s.tiers.begin(), s.tiers.end(), [&](const FamilyTier& t) { return t.name == x.tier; }))
+        throw InputError(e.path("tier"), "expected a tier of the family (full, fast" + std::string(s.tiers.size() > 2 ? ", deep" : "") +
+                                             "), got \"" + x.tier + "\"");
       x.member = e.string("member");
       x.criterion = e.string("criterion");
       static const char* kCriteria[] = {"plateau", "falling", "yield", "order_u", "order_sigma", "order_s_xx"};
@@ -291,7 +305,8 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
 const FamilyTier& FamilySpec::tier(const std::string& n) const {
   for (const FamilyTier& t : tiers)
     if (t.name == n) return t;
-  throw InputError("--tier", "family \"" + name + "\" has no tier \"" + n + "\" (full, fast)");
+  throw InputError("--tier", "family \"" + name + "\" has no tier \"" + n + "\" (full, fast" +
+                                 std::string(tiers.size() > 2 ? ", deep" : "") + ")");
 }
 
 FamilySpec load_family(const std::string& file) {
@@ -462,6 +477,19 @@ std::vector<FamilyMember> sample_members(const std::vector<FamilyMember>& member
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = k == 1 ? 0 : i * (members.size() - 1) / (k - 1);
     out.push_back(members[j]);
+  }
+  return out;
+}
+
+std::vector<FamilyMember> tier_members(const std::vector<FamilyMember>& members, const FamilyTier& tier) {
+  if (tier.sample > 0) return sample_members(members, tier.sample);
+  if (tier.members.empty()) return members;
+  std::vector<FamilyMember> out;
+  for (std::size_t i = 0; i < tier.members.size(); ++i) {
+    const auto it = std::find_if(members.begin(), members.end(), [&](const FamilyMember& m) { return m.name == tier.members[i]; });
+    if (it == members.end())
+      throw InputError(io::index_path("tiers." + tier.name + ".members", i), "\"" + tier.members[i] + "\" is no member of the family");
+    out.push_back(*it);
   }
   return out;
 }

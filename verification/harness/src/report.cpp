@@ -214,7 +214,7 @@ io::OrderedJson profile_json(const Profile& p, const std::string& label) {
 /// families.md: every family of verification/families, checked with the default scheme (its full
 /// tier, to the finest N), the paper's configuration and HLLCE (on the full ladder less its finest
 /// level, to keep the campaign within minutes), as maps over material pair x impact speed and a table
-/// of the other classes.
+/// of the other classes; and the default on the family's deep tier, when it has one.
 std::string families_report(const ReportSpec& spec, const std::string& stamp, const fs::path& data) {
   struct FamilyConfig {
     std::string label;
@@ -333,7 +333,54 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     }
     md << "### Every member, " << cfgs[0].label << "\n\n" << family_markdown(checks[0]) << "\n";
     md << "### Every member, " << cfgs[1].label << "\n\n" << family_markdown(checks[1]) << "\n";
+    // The deep tier: the default on its named members past the full tier's finest N.
+    std::vector<MemberCheck> deep_checks;
+    if (const auto d = std::find_if(fam.tiers.begin(), fam.tiers.end(), [](const FamilyTier& t) { return t.name == "deep"; });
+        d != fam.tiers.end()) {
+      const std::vector<FamilyMember> deep_members = tier_members(members, *d);
+      deep_checks.resize(deep_members.size());
+      Progress deep_bar("ep1d report: family " + fam.name + ", deep tier", deep_members.size() * d->cells.size());
+      std::vector<std::function<void()>> deep_jobs;
+      for (std::size_t k = 0; k < deep_members.size(); ++k)
+        deep_jobs.emplace_back([&, k] {
+          deep_checks[k] = check_member(deep_members[k], fam, *d, {}, {}, 1);
+          std::lock_guard<std::mutex> lock(m);
+          deep_bar.advance(d->cells.size());
+        });
+      run_parallel(deep_jobs, spec.threads);
+      deep_bar.finish();
+      md << "### The deep tier, " << cfgs[0].label << "\n\nThe family's `deep` members on N = ";
+      for (std::size_t k = 0; k < d->cells.size(); ++k) md << (k ? ", " : "") << d->cells[k];
+      md << ", past the full tier's finest N: a defect that sets in after a fixed number of cells of shock travel (a"
+            " plateau that falls to N = " << full.cells.back() << " and rises after) shows only here. Worst plateau error"
+            " of the member at each N:\n\n| member |";
+      for (std::size_t n : d->cells) md << " N = " << n << " |";
+      md << " result |\n|---|";
+      for (std::size_t k = 0; k < d->cells.size(); ++k) md << "---:|";
+      md << "---|\n";
+      for (const MemberCheck& x : deep_checks) {
+        md << "| " << x.member << " |";
+        for (std::size_t l = 0; l < d->cells.size(); ++l) {
+          double worst = 0.0;
+          if (x.study)
+            for (const PlateauStudy& p : x.study->plateaus)
+              if (l < p.levels.size()) worst = std::max(worst, p.levels[l].worst());
+          md << " " << (x.study ? sci(worst, 1) : std::string("failed")) << " |";
+        }
+        md << " " << (x.passed() ? "pass" : "**fail**") << " |\n";
+      }
+      md << "\n";
+    }
     io::OrderedJson j{{"family", fam.name}, {"seed", fam.seed}};
+    if (!deep_checks.empty()) {
+      io::OrderedJson list = io::OrderedJson::array();
+      for (const auto& x : deep_checks) {
+        io::OrderedJson e = to_json(x);
+        e.erase("study");
+        list.push_back(e);
+      }
+      j["deep tier, " + cfgs[0].label] = list;
+    }
     for (std::size_t c = 0; c < cfgs.size(); ++c) {
       io::OrderedJson list = io::OrderedJson::array();
       for (const auto& x : checks[c]) {

@@ -166,7 +166,7 @@ TEST(CliSuggestions, UnknownValues) {
   });
   ASSERT_TRUE(std::filesystem::exists(family)) << family;
   expect_bad({{{"family", "check", family, "--tier", "fsat"},
-               "--tier: family \"impacts\" has no tier \"fsat\"; expected \"full\" or \"fast\"; did you mean \"fast\"?"}});
+               "--tier: family \"impacts\" has no tier \"fsat\"; expected \"full\", \"fast\" or \"deep\"; did you mean \"fast\"?"}});
 }
 
 TEST(CliArgs, TheTableDecidesWhatAFormTakes) {

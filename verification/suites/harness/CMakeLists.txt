@@ -105,7 +105,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/table51_fixtures.cmake
   "endif()\n")
 
 # ---- Scene families (verification/families, harness/families.hpp) ------------------------------
-# The default scheme on every member to N = 3200 (slow), and on the family's fast sample (fast tier):
+# The default scheme on every member to N = 3200 (slow), on the family's fast sample (fast tier), and
+# on its deep tier's members past N = 3200 (slow):
 # each exits 1 when a member misses a criterion that the family file does not record as a shortfall.
 file(GLOB EP1D_FAMILY_FILES CONFIGURE_DEPENDS ${EP1D_FAMILIES_DIR}/*.json)
 foreach(family_file ${EP1D_FAMILY_FILES})
@@ -117,6 +118,15 @@ foreach(family_file ${EP1D_FAMILY_FILES})
     COMMAND family check verification/families/${family}.json --tier full --threads 2
             --out ${EP1D_STUDIES_DIR}/family-${family}.json
     LABELS convergence slow TIMEOUT 2400)
+  # the optional deep tier: named members past the full tier's finest N (slow)
+  file(READ ${family_file} family_json)
+  string(JSON deep ERROR_VARIABLE no_deep GET "${family_json}" tiers deep)
+  if(NOT no_deep)
+    ep1d_add_cli_test(families.${family}.deep
+      COMMAND family check verification/families/${family}.json --tier deep --threads 2
+              --out ${EP1D_STUDIES_DIR}/family-${family}-deep.json
+      LABELS convergence slow TIMEOUT 2400)
+  endif()
 endforeach()
 
 # ---- Goldens of every scene (golden/README.md) ----------------------------------------------------

@@ -126,6 +126,32 @@ TEST(Families, TheFamilyFileIsStrictData) {
     j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "speed"}, {"bound", 1.0},
                                         {"measured", 0.5}, {"reason", "r"}}});
   }, "criterion");
+  rejects([](io::Json& j) { j["tiers"]["deep"]["members"] = io::Json::array(); }, "tiers.deep.members");
+  rejects([](io::Json& j) { j["tiers"]["deep"]["members"][0] = 300; }, "tiers.deep.members[0]");
+  rejects([](io::Json& j) { j["tiers"]["deep"]["sample"] = 3; }, "tiers.deep.members");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "deeper"}, {"member", "impact/*"}, {"criterion", "yield"}, {"bound", 1.0},
+                                        {"measured", 0.5}, {"reason", "r"}}});
+  }, "shortfalls[0].tier");
+}
+
+// The deep tier names members past the full tier's finest N; every name must be a member, and a
+// name that is not one is an error naming the entry, not a silently shorter tier.
+TEST(Families, TheDeepTierNamesMembersOfTheFamilyPastTheFullTiersFinestN) {
+  const FamilyTier& deep = spec().tier("deep");
+  EXPECT_GT(deep.cells.back(), spec().tier("full").cells.back());
+  const auto run = tier_members(members(), deep);
+  ASSERT_EQ(run.size(), deep.members.size());
+  for (std::size_t i = 0; i < run.size(); ++i) EXPECT_EQ(run[i].name, deep.members[i]);
+  FamilyTier wrong = deep;
+  wrong.members.back() = "impact/lead-gold/300";
+  try {
+    (void)tier_members(members(), wrong);
+    ADD_FAILURE() << "accepted a deep tier naming no member";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiers.deep.members[" + std::to_string(wrong.members.size() - 1) + "]"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -266,9 +266,9 @@ TEST(SmoothOrders, PrimitiveVariablesWithTheEosOfTheAveragesAreSecondOrderAsDecl
 }
 
 TEST(SmoothOrders, TheDefaultHybridWeightsAreThirdOrder) {
-  // The default z-hybrid weights are z4's wherever no stencil crosses a jump that is strong for its
-  // material (reconstruction.hpp, ZHybrid). On this smooth problem the sensor's jumps are O(1/N) of
-  // the fields' ranges: above its threshold somewhere at N = 50 and 100 (z-squared's errors there),
+  // The default z-hybrid weights are z4's in a material without a jump that is strong for it
+  // (reconstruction.hpp, ZHybrid). On this smooth problem the sensor's jumps are O(1/N) of the
+  // fields' ranges: above its threshold at N = 50 (part z-squared's errors there),
   // nowhere from N = 400 on (z4's: L1 rho 1.29e-7 at N = 400). Measured L1 orders 2.57-6.45, Linf
   // 1.22-9.40 over N = 50 -> 800 (the coarse levels' errors are the sensor's switch, not an
   // asymptote), and 3.01-3.03 in every field and norm between 400 and 800. Bounds: every level L1

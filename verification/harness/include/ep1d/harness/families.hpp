@@ -13,12 +13,15 @@
 //    "impact_speeds": ["elastic", "above-hel", "300", "1000", "overdriven"], "per_class": M,
 //    "classes": ["prestressed-inside", ...], "min_plateau_cells": 20, "t_end": 1e-6,
 //    "tiers": {"full": {"cells": [400, 800, 1600, 3200], "criteria": {...}},
-//              "fast": {"cells": [...], "sample": K, "criteria": {...}}},
+//              "fast": {"cells": [...], "sample": K, "criteria": {...}},
+//              "deep": {"cells": [..., 6400], "members": [names], "criteria": {...}}},
 //    "shortfalls": [{"tier", "member", "criterion", "bound", "measured", "reason"}]}
 // criteria: {"plateau_max", "yield_deficit_max", "order_u", "order_sigma", "order_s_xx"}. A tier is
 // a ladder (and, for a sample of the family, its size) with the promises the default scheme keeps
 // on it: "full" is the whole family to the finest resolution (the slow tier of the suite), "fast"
-// a sample on a short ladder (the fast tier). A shortfall is a measured, explained exception for one
+// a sample on a short ladder (the fast tier), and the optional "deep" named members past the full
+// tier's finest N (the slow tier): a defect that sets in after a fixed number of cells of shock
+// travel shows only there (a plateau that falls to N = 3200 and rises at 6400). A shortfall is a measured, explained exception for one
 // member ("impact/*" for a whole class) in one tier, with the looser bound it is held to, so it
 // still guards against a regression.
 //
@@ -78,9 +81,10 @@ struct Shortfall {
 };
 
 struct FamilyTier {
-  std::string name;                 ///< "full", "fast"
+  std::string name;                 ///< "full", "fast", "deep"
   std::vector<std::size_t> cells;   ///< the ladder, coarse to fine
   std::size_t sample = 0;           ///< 0: every member; else sample_members(k)
+  std::vector<std::string> members; ///< empty: every member (or the sample); else these, by name
   FamilyCriteria criteria;
 };
 
@@ -118,6 +122,9 @@ struct FamilyMember {
 /// k members spread evenly over the list (the first, the last, and evenly between): the fast tier's
 /// sample of a family.
 [[nodiscard]] std::vector<FamilyMember> sample_members(const std::vector<FamilyMember>& members, std::size_t k);
+/// The members a tier runs: its sample, or its named members (InputError naming the
+/// tiers.NAME.members entry that names no member of the family), or all.
+[[nodiscard]] std::vector<FamilyMember> tier_members(const std::vector<FamilyMember>& members, const FamilyTier& tier);
 
 /// One criterion that a member's study missed.
 struct CriterionMiss {
