@@ -264,6 +264,11 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
         }
         if (tier.sample > 0) throw InputError(x.path("members"), "a tier has a sample or named members, not both");
       }
+      // the full tier is the whole family (the report and the finest-N plateau widths read it so)
+      if (std::string_view(name) == "full") {
+        if (x.has("sample")) throw InputError(x.path("sample"), "the full tier runs every member: no sample");
+        if (x.has("members")) throw InputError(x.path("members"), "the full tier runs every member: no named members");
+      }
       io::ObjectReader c(x.at("criteria"), x.path("criteria"));
       tier.criteria.plateau_max = io::require_positive(c.number("plateau_max"), c.path("plateau_max"));
       tier.criteria.yield_deficit_max = io::require_positive(c.number("yield_deficit_max"), c.path("yield_deficit_max"));

@@ -129,6 +129,8 @@ TEST(Families, TheFamilyFileIsStrictData) {
   rejects([](io::Json& j) { j["tiers"]["deep"]["members"] = io::Json::array(); }, "tiers.deep.members");
   rejects([](io::Json& j) { j["tiers"]["deep"]["members"][0] = 300; }, "tiers.deep.members[0]");
   rejects([](io::Json& j) { j["tiers"]["deep"]["sample"] = 3; }, "tiers.deep.members");
+  rejects([](io::Json& j) { j["tiers"]["full"]["sample"] = 3; }, "tiers.full.sample");
+  rejects([](io::Json& j) { j["tiers"]["full"]["members"] = {"impact/steel-304-nickel/300"}; }, "tiers.full.members");
   rejects([](io::Json& j) {
     j["shortfalls"] = io::Json::array({{{"tier", "deeper"}, {"member", "impact/*"}, {"criterion", "yield"}, {"bound", 1.0},
                                         {"measured", 0.5}, {"reason", "r"}}});
