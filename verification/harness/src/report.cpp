@@ -372,24 +372,17 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
       md << "\n";
     }
     io::OrderedJson j{{"family", fam.name}, {"seed", fam.seed}};
-    if (!deep_checks.empty()) {
+    const auto summaries = [](const std::vector<MemberCheck>& cs) {
       io::OrderedJson list = io::OrderedJson::array();
-      for (const auto& x : deep_checks) {
+      for (const auto& x : cs) {
         io::OrderedJson e = to_json(x);
-        e.erase("study");
+        e.erase("study");  // the per-member studies are in the slow tests' output, not the report's
         list.push_back(e);
       }
-      j["deep tier, " + cfgs[0].label] = list;
-    }
-    for (std::size_t c = 0; c < cfgs.size(); ++c) {
-      io::OrderedJson list = io::OrderedJson::array();
-      for (const auto& x : checks[c]) {
-        io::OrderedJson e = to_json(x);
-        e.erase("study");  // the per-member studies are in the slow test's output, not the report's
-        list.push_back(e);
-      }
-      j[cfgs[c].label] = list;
-    }
+      return list;
+    };
+    if (!deep_checks.empty()) j["deep tier, " + cfgs[0].label] = summaries(deep_checks);
+    for (std::size_t c = 0; c < cfgs.size(); ++c) j[cfgs[c].label] = summaries(checks[c]);
     all.push_back(j);
   }
   write(data / "families.json", io::OrderedJson{{"families", all}}.dump(1));  // a table's data: no "kind", no figure
