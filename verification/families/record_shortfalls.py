@@ -4,7 +4,8 @@
 #   ep1d family check F.json --tier full --out full.json; ep1d family check F.json --tier fast --out fast.json
 #   ep1d family check F.json --tier deep --out deep.json
 #   /usr/bin/python3 verification/families/record_shortfalls.py F.json full.json fast.json [deep.json]
-# Each miss becomes {tier, member, criterion, bound, measured, reason}: the bound is 1.5x the measured
+# Each miss becomes {tier, member, criterion, region, bound, measured, reason} (region, the exact solution's
+# constant state by index, for plateau, falling and yield misses; one entry per region): the bound is 1.5x the measured
 # plateau error or yield deficit (room for round-off-level kernel changes that move a shock by a
 # fraction of a cell; the hard scenes use the same margin), or the measured order less 0.05. Review
 # the reasons before committing: they are the explanation the suite prints.
@@ -21,8 +22,21 @@ REASON_SHOCK=("behind a strong plastic or overdriven shock the passage of the ca
   "it does not fall with N, and is the same with every Riemann solver (the exact one included), first-order Godunov, CFL 0.2 "
   "and every WENO3 weight (z-hybrid and z-squared the smallest measured; z4 up to 0.85, liu 0.14); the sigma, u and rho "
   "plateaus follow it through p")
-REASON_FAN=("the state between an elastic and a plastic release fan, on the yield surface: the captured fans overshoot the "
-  "elastic limit by ~1e-3 of the yield value before the plastic fan (not diagnosed further)")
+REASON_RESOLVED=("a state next to lead's elastic release wave (a jump of all of s_xx, 2 Y0 / 3, and of ~1 % of sigma): to "
+  "N = 3200 the captured elastic front and the plastic fan's head are a few cells apart (lead-beryllium separation's region 1 "
+  "spans 4, 11, 23 and 45 cells at N = 800 to 6400) and the measured cells are the edge of their smear; it converges once "
+  "resolved (lead-beryllium separation regions 0 and 1: 4.8e-8 and 9.6e-6 at N = 6400, where the deep tier holds them; "
+  "lead-tungsten pre-stressed region 1: 3.0e-6 at N = 6400)")
+REASON_STARTUP=("the state between lead's plastic release fan and its contact with beryllium, on the tension yield surface: "
+  "the start-up transient of the initial discontinuity at this impedance-mismatched contact (a pressure excursion of ~1e-5 of "
+  "p; a start-up error narrows with N but keeps its amplitude) rides with the captured fan's tail, and each cell the tail "
+  "leaves is recompressed by it and unloads elastically by ~0.25 of it (1.6e3 Pa of 5.3e6 at N = 6400; lead's 2 Y0 / 3 is "
+  "under 1e-2 of its pressure, so this is 2e-6 of sigma). u, sigma and rho converge (1e-6); the deficit grows with N as the "
+  "scheme's dissipation falls, and is the same with every WENO3 weight, first-order Godunov (4e-4 at N = 3200 and 6400), the "
+  "exact Riemann solver and CFL 0.2. It is absent from a lead-lead separation and from a run started from the exact solution "
+  "at t = 0.1 us: a start-up error, kept by the plastic model's path dependence where a fluid would let it pass")
+REASON_FREE=("the state behind a free surface's plastic release fan, on the yield surface: it converges at order 0.7 to 0.9 "
+  "(7.9e-4, 2.7e-4 and 1.4e-4 at N = 800, 3200 and 6400; not diagnosed)")
 REASON_ORDER=("fitted L1 order of a problem of elastic jumps and a contact (elastic-only, or just above the elastic "
   "limit where the plastic shock is weak): 0.80 to two digits, the asymptote of captured linearly degenerate-like jumps")
 REASON_FALL=("pre-asymptotic: the error rises at the finest refinement by less than a factor two while within a decade of "
@@ -30,7 +44,10 @@ REASON_FALL=("pre-asymptotic: the error rises at the finest refinement by less t
 def reason(member, crit, where):
     if crit.startswith('order'):
         return REASON_ORDER if 'elastic' in member.split('/')[-1] or 'above-hel' in member else REASON_SHOCK
-    if 'rarefaction' in where: return REASON_FAN
+    if 'elastic-rarefaction' in where: return REASON_RESOLVED
+    if 'plastic-rarefaction / contact' in where or 'contact / plastic-rarefaction' in where: return REASON_STARTUP
+    if 'boundary /' in where or '/ boundary' in where: return REASON_FREE
+    if 'rarefaction' in where: raise SystemExit("no recorded diagnosis for "+member+", "+where+": write one")
     if crit=='falling': return REASON_FALL
     return REASON_SHOCK
 out=[]
@@ -39,18 +56,15 @@ for tier,path in (('full',full_json),('fast',fast_json))+((('deep',deep_json),) 
     for m in d['members']:
         if 'study' not in m:
             raise SystemExit("member failed to run: "+m['member'])
-        worst={}
-        for mi in m['misses']:
-            c=mi['criterion']; v=mi['value']
-            key=c
-            if key not in worst or (v>worst[key][0] if not c.startswith('order') else v<worst[key][0]):
-                worst[key]=(v,mi['where'])
-        for c,(v,where) in sorted(worst.items()):
+        for mi in sorted(m['misses'], key=lambda mi: (mi['criterion'], mi.get('region', -1))):
+            c=mi['criterion']; v=mi['value']; where=mi['where']
             if c.startswith('order'): bound=round(v-0.05,2)
             elif c=='falling': bound=0.0
             else: bound=float('%.2g'%(1.5*v))
-            out.append({"tier":tier,"member":m['member'],"criterion":c,"bound":bound,"measured":float('%.3g'%v),
-                        "reason":reason(m['member'],c,where)})
+            e={"tier":tier,"member":m['member'],"criterion":c}
+            if 'region' in mi: e["region"]=mi['region']
+            e.update({"bound":bound,"measured":float('%.3g'%v),"reason":reason(m['member'],c,where)})
+            out.append(e)
 fam['shortfalls']=out
 open(fam_path,'w').write(json.dumps(fam,indent=1,ensure_ascii=False)+"\n")
 print(len(out),"shortfalls")

@@ -295,6 +295,15 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
       static const char* kCriteria[] = {"plateau", "falling", "yield", "order_u", "order_sigma", "order_s_xx"};
       if (std::none_of(std::begin(kCriteria), std::end(kCriteria), [&](const char* k) { return x.criterion == k; }))
         throw InputError(e.path("criterion"), "expected plateau, falling, yield, order_u, order_sigma or order_s_xx, got \"" + x.criterion + "\"");
+      const bool per_region = !x.criterion.starts_with("order");
+      if (const io::Json* reg = e.find("region")) {
+        if (!per_region) throw InputError(e.path("region"), "an order shortfall is the member's, not a region's: remove \"region\"");
+        if (!reg->is_number_integer() || reg->get<long long>() < 0)
+          throw InputError(e.path("region"), "expected a region index (an integer >= 0), got " + reg->dump());
+        x.region = reg->get<std::size_t>();
+      } else if (per_region) {
+        throw InputError(e.path("region"), "missing: a " + x.criterion + " shortfall names the region it excuses");
+      }
       x.bound = e.number("bound");
       x.measured = e.number("measured");
       x.reason = e.string("reason");
@@ -501,6 +510,14 @@ std::vector<FamilyMember> tier_members(const std::vector<FamilyMember>& members,
 
 // ---- Checking -----------------------------------------------------------------------------------
 
+bool excuses(const Shortfall& s, std::string_view tier, std::string_view member, const CriterionMiss& miss) {
+  const bool member_matches = s.member == member || (s.member.size() > 2 && s.member.ends_with("/*") &&
+                                                     member.starts_with(std::string_view(s.member).substr(0, s.member.size() - 1)));
+  if (s.tier != tier || !member_matches || s.criterion != miss.criterion || s.region != miss.region) return false;
+  if (s.criterion.starts_with("order")) return miss.value >= s.bound;
+  return s.criterion == "falling" || miss.value <= s.bound;
+}
+
 constexpr double kFallingFloor = 0.1;
 
 bool MemberCheck::passed() const noexcept {
@@ -527,40 +544,33 @@ MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const Fa
   const bool own_ladder = cells.empty() || cells == tier.cells;
   const bool default_scheme = sets.empty() && own_ladder;
   const FamilyCriteria& crit = tier.criteria;
-  const auto known = [&](const std::string& criterion, double value) {
-    if (!default_scheme) return false;
-    for (const Shortfall& s : spec.shortfalls) {
-      if (s.tier != tier.name) continue;
-      const bool match = s.member == m.name ||
-                         (s.member.size() > 2 && s.member.ends_with("/*") && m.name.starts_with(s.member.substr(0, s.member.size() - 1)));
-      if (match && s.criterion == criterion)
-        return criterion.starts_with("order") ? value >= s.bound : criterion == "falling" ? true : value <= s.bound;
-    }
-    return false;
-  };
-  const auto miss = [&](std::string criterion, std::string where, double value, double bound) {
-    const bool k = known(criterion, value);
-    out.misses.push_back({std::move(criterion), std::move(where), value, bound, k});
+  const auto miss = [&](std::string criterion, std::string where, double value, double bound,
+                        std::optional<std::size_t> region = std::nullopt) {
+    CriterionMiss x{std::move(criterion), std::move(where), region, value, bound, false};
+    x.known = default_scheme && std::any_of(spec.shortfalls.begin(), spec.shortfalls.end(),
+                                            [&](const Shortfall& s) { return excuses(s, tier.name, m.name, x); });
+    out.misses.push_back(std::move(x));
   };
   // Plateaus at the finest level.
   for (const PlateauStudy& p : r.plateaus) {
     const PlateauError& fine = p.levels.back();
     const std::string where = "region " + std::to_string(p.region.index) + " (" + exact::side_name(p.region.side) + ", " +
                               p.region.left + " / " + p.region.right + ")";
+    const std::size_t region = p.region.index;
     if (fine.cells == 0) {
-      miss("plateau", where + ": not measured at the finest N", 1.0, crit.plateau_max);
+      miss("plateau", where + ": not measured at the finest N", 1.0, crit.plateau_max, region);
       continue;
     }
     out.worst_plateau = std::max(out.worst_plateau, fine.worst());
-    if (fine.worst() > crit.plateau_max) miss("plateau", where, fine.worst(), crit.plateau_max);
+    if (fine.worst() > crit.plateau_max) miss("plateau", where, fine.worst(), crit.plateau_max, region);
     // "Falling with N" is asked of a plateau whose error is still within a decade of the criterion;
     // below a tenth of it the figures sit at the scheme's floor for that state (1e-8 to 1e-5:
     // post-shock noise, the WENO noise floor) and wobble between levels without meaning.
-    else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling()) miss("falling", where, fine.worst(), 0.0);
+    else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling()) miss("falling", where, fine.worst(), 0.0, region);
     if (fine.yield_deficit) {
       out.worst_yield_deficit = std::max(out.worst_yield_deficit, *fine.yield_deficit);
       if (*fine.yield_deficit > crit.yield_deficit_max)
-        miss("yield", where, *fine.yield_deficit, crit.yield_deficit_max);
+        miss("yield", where, *fine.yield_deficit, crit.yield_deficit_max, region);
     }
   }
   // Fitted L1 orders of u, sigma and s_xx (s_xx only where it carries an error above round-off).
@@ -592,11 +602,42 @@ io::OrderedJson to_json(const MemberCheck& c) {
   j["worst_yield_deficit"] = c.worst_yield_deficit;
   j["order"] = {{"u", c.order_u}, {"sigma", c.order_sigma}, {"s_xx", c.order_s_xx}};
   io::OrderedJson misses = io::OrderedJson::array();
-  for (const auto& m : c.misses)
-    misses.push_back({{"criterion", m.criterion}, {"where", m.where}, {"value", m.value}, {"bound", m.bound}, {"known", m.known}});
+  for (const auto& m : c.misses) {
+    io::OrderedJson x = {{"criterion", m.criterion}, {"where", m.where}};
+    if (m.region) x["region"] = *m.region;
+    x["value"] = m.value;
+    x["bound"] = m.bound;
+    x["known"] = m.known;
+    misses.push_back(std::move(x));
+  }
   j["misses"] = misses;
   j["study"] = to_json(*c.study);
   return j;
+}
+
+std::string shortfalls_markdown(const FamilySpec& spec) {
+  const auto sci = [](double v, int digits) {
+    std::ostringstream os;
+    os << std::scientific << std::setprecision(digits) << v;
+    return os.str();
+  };
+  std::ostringstream md;
+  md << "Each: tier, member, criterion (and the region: the exact solution's constant state, by index in x), measured at"
+        " the tier's finest N, and the bound it is held to.\n\n";
+  std::vector<std::string> reasons;
+  for (const Shortfall& x : spec.shortfalls)
+    if (std::find(reasons.begin(), reasons.end(), x.reason) == reasons.end()) reasons.push_back(x.reason);
+  for (std::size_t r = 0; r < reasons.size(); ++r) {
+    md << r + 1 << ". " << reasons[r] << ".\n";
+    for (const Shortfall& x : spec.shortfalls) {
+      if (x.reason != reasons[r]) continue;
+      md << "   - " << x.tier << ", `" << x.member << "`, " << x.criterion;
+      if (x.region) md << ", region " << *x.region;
+      md << ": " << (x.criterion == "falling" ? sci(x.measured, 1) + " (not falling)" : sci(x.measured, 2) + " (bound " + sci(x.bound, 2) + ")")
+         << "\n";
+    }
+  }
+  return md.str();
 }
 
 std::string family_markdown(const std::vector<MemberCheck>& checks) {

@@ -119,9 +119,21 @@ TEST(Families, TheFamilyFileIsStrictData) {
   rejects([](io::Json& j) { j["tiers"]["fast"]["criteria"].erase("order_u"); }, "order_u");
   rejects([](io::Json& j) { j["t_end"] = -1.0; }, "t_end");
   rejects([](io::Json& j) {
-    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "yield"}, {"bound", 1.0},
-                                        {"measured", 0.5}, {"reason", ""}}});
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "yield"}, {"region", 2},
+                                        {"bound", 1.0}, {"measured", 0.5}, {"reason", ""}}});
   }, "reason");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "plateau"}, {"bound", 1.0},
+                                        {"measured", 0.5}, {"reason", "r"}}});
+  }, "shortfalls[0].region");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "plateau"}, {"region", -1},
+                                        {"bound", 1.0}, {"measured", 0.5}, {"reason", "r"}}});
+  }, "shortfalls[0].region");
+  rejects([](io::Json& j) {
+    j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "order_u"}, {"region", 1},
+                                        {"bound", 0.7}, {"measured", 0.75}, {"reason", "r"}}});
+  }, "shortfalls[0].region");
   rejects([](io::Json& j) {
     j["shortfalls"] = io::Json::array({{{"tier", "full"}, {"member", "impact/*"}, {"criterion", "speed"}, {"bound", 1.0},
                                         {"measured", 0.5}, {"reason", "r"}}});
@@ -135,6 +147,52 @@ TEST(Families, TheFamilyFileIsStrictData) {
     j["shortfalls"] = io::Json::array({{{"tier", "deeper"}, {"member", "impact/*"}, {"criterion", "yield"}, {"bound", 1.0},
                                         {"measured", 0.5}, {"reason", "r"}}});
   }, "shortfalls[0].tier");
+}
+
+// A shortfall excuses one miss: its tier, its member (or class), its criterion and, for a plateau,
+// falling or yield miss, its region, within its bound. A member's regions fail for different
+// reasons; a bound set by its worst region must not excuse a regression in another.
+TEST(Families, AShortfallExcusesOnlyItsTierMemberCriterionRegionAndBound) {
+  const Shortfall s{"full", "separation/lead-beryllium/0", "plateau", 2, 1e-3, 6e-4, "r"};
+  const CriterionMiss at{"plateau", "region 2", 2, 9e-4, 1e-4, false};
+  EXPECT_TRUE(excuses(s, "full", "separation/lead-beryllium/0", at));
+  EXPECT_TRUE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 2", 2, 1e-3, 1e-4, false}));  // at the bound
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 2", 2, 1.1e-3, 1e-4, false}));
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 1", 1, 9e-4, 1e-4, false}));
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"yield", "region 2", 2, 9e-4, 1e-3, false}));
+  EXPECT_FALSE(excuses(s, "deep", "separation/lead-beryllium/0", at));
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/1", at));
+  Shortfall cls = s;
+  cls.member = "separation/*";
+  EXPECT_TRUE(excuses(cls, "full", "separation/lead-beryllium/1", at));
+  EXPECT_FALSE(excuses(cls, "full", "impact/lead-beryllium/300", at));
+  const Shortfall order{"full", "impact/tungsten-copper/elastic", "order_sigma", std::nullopt, 0.75, 0.8, "r"};
+  EXPECT_TRUE(excuses(order, "full", "impact/tungsten-copper/elastic", {"order_sigma", "sigma", std::nullopt, 0.76, 0.8, false}));
+  EXPECT_FALSE(excuses(order, "full", "impact/tungsten-copper/elastic", {"order_sigma", "sigma", std::nullopt, 0.74, 0.8, false}));
+  const Shortfall falling{"fast", "metal-fluid/water-copper/1", "falling", 3, 0.0, 4.6e-4, "r"};
+  EXPECT_TRUE(excuses(falling, "fast", "metal-fluid/water-copper/1", {"falling", "region 3", 3, 4.6e-4, 0.0, false}));
+  EXPECT_FALSE(excuses(falling, "fast", "metal-fluid/water-copper/1", {"falling", "region 2", 2, 4.6e-4, 0.0, false}));
+}
+
+// The report lists the default's shortfalls under their diagnoses, each reason once, from the
+// family file (their one home): no shortfall is dropped, and each shows its region.
+TEST(Families, TheShortfallListGroupsEveryShortfallUnderItsReasonOnce) {
+  const std::string md = shortfalls_markdown(spec());
+  std::set<std::string> reasons;
+  for (const Shortfall& s : spec().shortfalls) reasons.insert(s.reason);
+  for (const std::string& r : reasons) {
+    const auto at = md.find(r);
+    ASSERT_NE(at, std::string::npos) << r;
+    EXPECT_EQ(md.find(r, at + 1), std::string::npos) << "listed twice: " << r;
+  }
+  std::size_t items = 0;
+  for (std::size_t at = md.find("\n   - "); at != std::string::npos; at = md.find("\n   - ", at + 1)) ++items;
+  EXPECT_EQ(items, spec().shortfalls.size());
+  for (const Shortfall& s : spec().shortfalls) {
+    std::string item = "   - " + s.tier + ", `" + s.member + "`, " + s.criterion;
+    if (s.region) item += ", region " + std::to_string(*s.region);
+    EXPECT_NE(md.find(item + ":"), std::string::npos) << item;
+  }
 }
 
 // The deep tier names members past the full tier's finest N; every name must be a member, and a

@@ -15,7 +15,7 @@
 //    "tiers": {"full": {"cells": [400, 800, 1600, 3200], "criteria": {...}},
 //              "fast": {"cells": [...], "sample": K, "criteria": {...}},
 //              "deep": {"cells": [..., 6400], "members": [names], "criteria": {...}}},
-//    "shortfalls": [{"tier", "member", "criterion", "bound", "measured", "reason"}]}
+//    "shortfalls": [{"tier", "member", "criterion", ["region",] "bound", "measured", "reason"}]}
 // criteria: {"plateau_max", "yield_deficit_max", "order_u", "order_sigma", "order_s_xx"}. A tier is
 // a ladder (and, for a sample of the family, its size) with the promises the default scheme keeps
 // on it: "full" is the whole family to the finest resolution (the slow tier of the suite), "fast"
@@ -23,7 +23,9 @@
 // tier's finest N (the slow tier): a defect that sets in after a fixed number of cells of shock
 // travel shows only there (a plateau that falls to N = 3200 and rises at 6400). A shortfall is a measured, explained exception for one
 // member ("impact/*" for a whole class) in one tier, with the looser bound it is held to, so it
-// still guards against a regression.
+// still guards against a regression. A plateau, falling or yield shortfall names the region (the
+// exact solution's constant state, by index) it excuses: a member's regions fail for different
+// reasons, and a bound set by its worst region must not hide a regression in another.
 //
 // Members. The seed draws K ordered impact pairs from the material list, each crossed with every
 // impact speed; then M members of each other class, their materials and states drawn from the same
@@ -75,6 +77,7 @@ struct Shortfall {
   std::string tier;
   std::string member;
   std::string criterion;  ///< "plateau", "falling", "yield", "order_u", "order_sigma", "order_s_xx"
+  std::optional<std::size_t> region;  ///< the region a plateau, falling or yield shortfall excuses
   double bound = 0.0;
   double measured = 0.0;
   std::string reason;
@@ -130,9 +133,15 @@ struct FamilyMember {
 struct CriterionMiss {
   std::string criterion;
   std::string where;     ///< "region 2 (left, plastic-shock / contact)", "u", ...
+  std::optional<std::size_t> region;  ///< the plateau's region (plateau, falling and yield misses)
   double value = 0.0, bound = 0.0;
   bool known = false;    ///< within a recorded shortfall's bound
 };
+
+/// Whether shortfall `s` excuses `miss` in member `member` of tier `tier`: the same tier, member (or
+/// its class, "impact/*"), criterion and region, and the miss's value within the shortfall's bound
+/// (an order at or above it; a falling miss whenever the rest matches).
+[[nodiscard]] bool excuses(const Shortfall& s, std::string_view tier, std::string_view member, const CriterionMiss& miss);
 
 struct MemberCheck {
   std::string member;
@@ -153,6 +162,9 @@ struct MemberCheck {
                                        unsigned threads);
 
 [[nodiscard]] io::OrderedJson to_json(const MemberCheck& c);
+/// The family's recorded shortfalls as a Markdown list, one item per diagnosis (reason, in the order
+/// of the file) with the tier, member, criterion, region, measured value and bound of each.
+[[nodiscard]] std::string shortfalls_markdown(const FamilySpec& spec);
 /// A Markdown table of the members' checks.
 [[nodiscard]] std::string family_markdown(const std::vector<MemberCheck>& checks);
 
