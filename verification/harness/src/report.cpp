@@ -294,6 +294,8 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
           " other configurations are held to the criteria alone. Only the default's figures are at the finest N; the"
           " others stop one level short, where plateau errors are larger, so their counts against the finest-N criteria"
           " are lower bounds of what they would reach.\n\n";
+    // The default's shortfalls, grouped by their diagnosis (the family file is their one home).
+    if (!fam.shortfalls.empty()) md << "### The default's recorded shortfalls, by diagnosis\n\n" << shortfalls_markdown(fam) << "\n";
     // Maps: impact pairs x speeds, worst plateau error / yield deficit / s_xx order, per configuration.
     std::vector<std::string> pairs;
     for (const auto& mem : members)
