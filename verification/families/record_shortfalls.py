@@ -35,8 +35,13 @@ REASON_STARTUP=("the state between lead's plastic release fan and its contact wi
   "scheme's dissipation falls, and is the same with every WENO3 weight, first-order Godunov (4e-4 at N = 3200 and 6400), the "
   "exact Riemann solver and CFL 0.2. It is absent from a lead-lead separation and from a run started from the exact solution "
   "at t = 0.1 us: a start-up error, kept by the plastic model's path dependence where a fluid would let it pass")
-REASON_FREE=("the state behind a free surface's plastic release fan, on the yield surface: it converges at order 0.7 to 0.9 "
-  "(7.9e-4, 2.7e-4 and 1.4e-4 at N = 800, 3200 and 6400; not diagnosed)")
+REASON_FREE=("the state behind a free surface's plastic release fan, on the tension yield surface: each cell keeps the "
+  "yield deficit that its passage through the captured fan left (the plastic model's path dependence: a compressive wiggle "
+  "of the third-order path unloads it elastically). Cells released early, while the fan centred on the surface spanned a "
+  "few cells, keep the most (~9.5e-4 of the yield value 10 to 50 cells from the surface, at every N); at a fixed x the "
+  "deficit falls at first order (at x = 1 mm: 4.6e-4, 2.5e-4 and 1.3e-4 at N = 1600, 3200 and 6400), and so does the "
+  "measuring window's, which starts a fixed fraction of the region from the surface (7.9e-4, 2.7e-4 and 1.4e-4 at N = 800, "
+  "3200 and 6400). First-order Godunov, whose path is monotone, leaves at most 3.4e-5 at N = 3200")
 REASON_ORDER=("fitted L1 order of a problem of elastic jumps and a contact (elastic-only, or just above the elastic "
   "limit where the plastic shock is weak): 0.80 to two digits, the asymptote of captured linearly degenerate-like jumps")
 REASON_FALL=("pre-asymptotic: the error rises at the finest refinement by less than a factor two while within a decade of "
