@@ -167,18 +167,15 @@ struct Z4 {
 ///    accuracy scene gets z4 and its third order (L1 rho 1.3e-7 at N = 400 against z-squared's 9.5e-6);
 ///  - a captured shock that dominates its material's field has jumps of a third of the range or more
 ///    in the cells of its transition: z-squared's one-sided weights in the whole material. Not only
-///    near the shock: z4 anywhere behind a plastic shock feeds a ringing of the captured shock that
-///    grows from round-off over the cells the shock travels and then imprints ~1e-4 of the yield
-///    stress on each cell it passes. A sensor reading the cells i - R .. i + R only delays it: the
-///    s_xx plateaus behind 300 m/s shocks fall to N = 3200 and rise from N = 6400 on with R = 6, from
-///    12800 on with R = 12 (the family's deep tier, verification/families/impacts.json, runs past
-///    N = 3200 for this);
-///  - z-squared also in the release fans of a shocked material, whose edges z4 rings at too (a
-///    sensor of compressive jumps alone: the lead-beryllium separation plateau's error 1.2e-2 instead
-///    of 3.7e-3 at N = 3200).
+///    near the shock: z4's weights anywhere behind a plastic shock feed a ringing of the captured
+///    shock that grows over the cells the shock travels and then imprints ~1e-4 of the yield stress
+///    on each cell it passes, so a sensor over a finite window of cells about the stencil only
+///    delays its onset to a finer N (the family's deep tier, verification/families/impacts.json,
+///    runs past N = 3200 to hold this);
+///  - z-squared also in the release fans of a shocked material, whose edges z4 rings at too.
 /// The per-member figures, with z-squared's beside them, are in reports/families.md. The thresholds
-/// were chosen on the family and the accuracy scene: lo = 0.02 loses third order there until
-/// N = 200, lo = 0.05 gains nothing on the family. The sensor is not scale-free in the sense of z4
+/// were chosen on the family and the accuracy scene: a lower lo loses third order on smooth data at
+/// moderate N, a higher one gains nothing on the family. The sensor is not scale-free in the sense of z4
 /// (it compares a jump with its material), but it is invariant under the fields' units and offsets.
 struct ZHybrid {
   static constexpr double lo = 0.03;  ///< J from which z-squared's factors enter
