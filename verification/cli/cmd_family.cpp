@@ -12,7 +12,6 @@
 
 #include "cli.hpp"
 #include "ep1d/core/error.hpp"
-#include "ep1d/core/suggest.hpp"
 #include "ep1d/harness/families.hpp"
 #include "ep1d/harness/parallel.hpp"
 
@@ -80,13 +79,7 @@ int write(const Args& args, const std::vector<harness::FamilyMember>& members) {
 
 int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness::FamilyMember> members) {
   const std::string tier_name = args.value("tier").value_or("full");
-  const auto is_named = [&](const harness::FamilyTier& t) { return t.name == tier_name; };
-  if (std::none_of(spec.tiers.begin(), spec.tiers.end(), is_named)) {
-    throw InputError("--tier", "family \"" + spec.name + "\" has no tier \"" + tier_name + "\"; expected " +
-                                   name_list(spec.tiers, &harness::FamilyTier::name) +
-                                   did_you_mean(tier_name, spec.tiers, &harness::FamilyTier::name));
-  }
-  const harness::FamilyTier& tier = spec.tier(tier_name);
+  const harness::FamilyTier& tier = spec.tier(tier_name);  // InputError naming --tier and the family's tiers
   members = harness::tier_members(members, tier);
   const auto prefixes = args.values("member");
   if (!prefixes.empty()) {

@@ -287,9 +287,9 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
       io::ObjectReader e((*sf)[i], io::index_path(r.path("shortfalls"), i));
       Shortfall x;
       x.tier = e.string("tier");
-      if (std::none_of(s.tiers.begin(), s.tiers.end(), [&](const FamilyTier& t) { return t.name == x.tier; }))
-        throw InputError(e.path("tier"), "expected a tier of the family (full, fast" + std::string(s.tiers.size() > 2 ? ", deep" : "") +
-                                             "), got \"" + x.tier + "\"");
+      if (!s.find_tier(x.tier))
+        throw InputError(e.path("tier"), "expected a tier of the family, " + name_list(s.tiers, &FamilyTier::name) + ", got \"" +
+                                             x.tier + "\"" + did_you_mean(x.tier, s.tiers, &FamilyTier::name));
       x.member = e.string("member");
       x.criterion = e.string("criterion");
       static const char* kCriteria[] = {"plateau", "falling", "yield", "order_u", "order_sigma", "order_s_xx"};
@@ -316,11 +316,15 @@ FamilySpec parse_family(const io::Json& j, const std::string& path) {
   return s;
 }
 
+const FamilyTier* FamilySpec::find_tier(std::string_view n) const noexcept {
+  const auto it = std::find_if(tiers.begin(), tiers.end(), [&](const FamilyTier& t) { return t.name == n; });
+  return it == tiers.end() ? nullptr : &*it;
+}
+
 const FamilyTier& FamilySpec::tier(const std::string& n) const {
-  for (const FamilyTier& t : tiers)
-    if (t.name == n) return t;
-  throw InputError("--tier", "family \"" + name + "\" has no tier \"" + n + "\" (full, fast" +
-                                 std::string(tiers.size() > 2 ? ", deep" : "") + ")");
+  if (const FamilyTier* t = find_tier(n)) return *t;
+  throw InputError("--tier", "family \"" + name + "\" has no tier \"" + n + "\"; expected " + name_list(tiers, &FamilyTier::name) +
+                                 did_you_mean(n, tiers, &FamilyTier::name));
 }
 
 FamilySpec load_family(const std::string& file) {

@@ -337,8 +337,7 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     md << "### Every member, " << cfgs[1].label << "\n\n" << family_markdown(checks[1]) << "\n";
     // The deep tier: the default on its named members past the full tier's finest N.
     std::vector<MemberCheck> deep_checks;
-    if (const auto d = std::find_if(fam.tiers.begin(), fam.tiers.end(), [](const FamilyTier& t) { return t.name == "deep"; });
-        d != fam.tiers.end()) {
+    if (const FamilyTier* d = fam.find_tier("deep")) {
       const std::vector<FamilyMember> deep_members = tier_members(members, *d);
       deep_checks.resize(deep_members.size());
       Progress deep_bar("ep1d report: family " + fam.name + ", deep tier", deep_members.size() * d->cells.size());

@@ -103,6 +103,7 @@ struct FamilySpec {
   double t_end = 1e-6;
   std::vector<FamilyTier> tiers;       ///< "full" first
   std::vector<Shortfall> shortfalls;
+  [[nodiscard]] const FamilyTier* find_tier(std::string_view name) const noexcept;  ///< nullptr if absent
   [[nodiscard]] const FamilyTier& tier(const std::string& name) const;  ///< InputError naming --tier if absent
 };
 
