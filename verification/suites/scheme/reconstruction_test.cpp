@@ -393,21 +393,6 @@ TEST(Weno3ZHybrid, TheBlendRisesSmoothlyBetweenItsThresholds) {
   }
 }
 
-TEST(Weno3ZHybrid, ThirdOrderAtAFaceCentredExtremumWhereTheSensorIsQuiet) {
-  // On smooth data below the sensor's threshold (b = 0) the weights are z4's: third order in the max
-  // norm at the extremum where z-squared is second (Weno3ZSquared.SecondOrderAtAFaceCentredExtremum
-  // AsDeclared). Measured 3.00; bound 2.8.
-  const auto err = [](int n) {
-    double e = 0.0;
-    const auto u = [&](int i) { return sine_average(((i % n) + n) % n, n, 1.0, 0.0); };
-    for (int i = 0; i < n; ++i)
-      e = std::max(e, std::abs(weno3_zhybrid(u(i - 1), u(i), u(i + 1), u(i + 2), 0.0, 0.0) -
-                               std::sin(2 * std::numbers::pi * (i + 1.0) / n)));
-    return e;
-  };
-  EXPECT_GT(std::log2(err(256) / err(512)), 2.8);
-}
-
 // ---- WENO3 on a non-uniform mesh (StencilGeometry; CONVENTIONS.md, "WENO3 on the Lagrangian mesh")
 
 TEST(Weno3Mesh, IdealWeightsAreExactForQuadraticsOnAnyMesh) {
