@@ -1,7 +1,8 @@
 // ep1d family — scene families (harness/families.hpp): list the members, write them as scene files,
 // check that a scheme converges on every member.
 // check exits 1 when a member misses a criterion that is not a recorded shortfall (with --set, every
-// miss counts: the shortfalls are the default scheme's). Progress goes to stderr on a terminal.
+// miss counts: the shortfalls are the default scheme's), or when, run over its whole tier with the
+// default scheme, a recorded shortfall concerns no miss (stale). Progress goes to stderr on a terminal.
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -119,16 +120,35 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
   std::size_t failed = 0;
   for (const auto& c : checks) failed += !c.passed();
   md << "\n" << members.size() - failed << " passed, " << failed << " failed\n";
+  // The whole tier with the default scheme on its own ladder: every recorded shortfall must still be
+  // needed (one that concerns no miss would excuse a regression back to its bound).
+  const bool whole_tier = prefixes.empty() && !args.value("sample") && !args.value("cells") && sets.empty();
+  const std::vector<harness::Shortfall> stale = whole_tier ? harness::stale_shortfalls(spec, tier, checks) : std::vector<harness::Shortfall>{};
+  if (!stale.empty()) {
+    md << "\n" << stale.size() << " stale shortfall" << (stale.size() == 1 ? "" : "s")
+       << " (concerning no miss: the member got better; re-record them with verification/families/record_shortfalls.py):\n";
+    for (const auto& s : stale)
+      md << "- " << s.tier << ", `" << s.member << "`, " << s.criterion << (s.region ? ", region " + std::to_string(*s.region) : "")
+         << " (bound " << s.bound << ")\n";
+  }
   if (const auto out = args.value("out")) {
     io::OrderedJson j{{"family", spec.name}, {"seed", spec.seed}, {"cells", cells}, {"sets", sets}};
     io::OrderedJson list = io::OrderedJson::array();
     for (const auto& c : checks) list.push_back(harness::to_json(c));
     j["members"] = list;
+    io::OrderedJson st = io::OrderedJson::array();
+    for (const auto& s : stale) {
+      io::OrderedJson e = {{"tier", s.tier}, {"member", s.member}, {"criterion", s.criterion}};
+      if (s.region) e["region"] = *s.region;
+      e["bound"] = s.bound;
+      st.push_back(std::move(e));
+    }
+    j["stale_shortfalls"] = st;
     io::write_file_atomic(*out, j.dump(1) + "\n");
   }
   if (const auto f = args.value("markdown")) io::write_file_atomic(*f, md.str());
   std::cout << md.str();
-  return failed == 0 ? kExitOk : kExitCheckFailed;
+  return failed == 0 && stale.empty() ? kExitOk : kExitCheckFailed;
 }
 
 int run(std::span<const std::string> argv) {

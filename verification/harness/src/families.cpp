@@ -514,12 +514,33 @@ std::vector<FamilyMember> tier_members(const std::vector<FamilyMember>& members,
 
 // ---- Checking -----------------------------------------------------------------------------------
 
-bool excuses(const Shortfall& s, std::string_view tier, std::string_view member, const CriterionMiss& miss) {
+namespace {
+
+// The shortfall is about this miss: its tier, member (or class), criterion and region, whatever the value.
+bool concerns(const Shortfall& s, std::string_view tier, std::string_view member, const CriterionMiss& miss) {
   const bool member_matches = s.member == member || (s.member.size() > 2 && s.member.ends_with("/*") &&
                                                      member.starts_with(std::string_view(s.member).substr(0, s.member.size() - 1)));
-  if (s.tier != tier || !member_matches || s.criterion != miss.criterion || s.region != miss.region) return false;
+  return s.tier == tier && member_matches && s.criterion == miss.criterion && s.region == miss.region;
+}
+
+}  // namespace
+
+bool excuses(const Shortfall& s, std::string_view tier, std::string_view member, const CriterionMiss& miss) {
+  if (!concerns(s, tier, member, miss)) return false;
   if (s.criterion.starts_with("order")) return miss.value >= s.bound;
   return s.criterion == "falling" || miss.value <= s.bound;
+}
+
+std::vector<Shortfall> stale_shortfalls(const FamilySpec& spec, const FamilyTier& tier, const std::vector<MemberCheck>& checks) {
+  std::vector<Shortfall> out;
+  for (const Shortfall& s : spec.shortfalls) {
+    if (s.tier != tier.name) continue;
+    const bool used = std::any_of(checks.begin(), checks.end(), [&](const MemberCheck& c) {
+      return std::any_of(c.misses.begin(), c.misses.end(), [&](const CriterionMiss& m) { return concerns(s, tier.name, c.member, m); });
+    });
+    if (!used) out.push_back(s);
+  }
+  return out;
 }
 
 constexpr double kFallingFloor = 0.1;

@@ -174,6 +174,29 @@ TEST(Families, AShortfallExcusesOnlyItsTierMemberCriterionRegionAndBound) {
   EXPECT_FALSE(excuses(falling, "fast", "metal-fluid/water-copper/1", {"falling", "region 2", 2, 4.6e-4, 0.0, false}));
 }
 
+// A shortfall that concerns no miss of a whole tier's run is stale (its member got better), whether
+// or not another miss of the same member or criterion is excused; one that concerns a miss is not,
+// even when that miss exceeds its bound (that miss fails on its own).
+TEST(Families, AShortfallThatConcernsNoMissIsStale) {
+  FamilySpec fam = spec();
+  const std::string lb = "separation/lead-beryllium/0";
+  fam.shortfalls = {{"full", lb, "plateau", 2, 1e-3, 6e-4, "a"},
+                    {"full", lb, "plateau", 1, 1e-2, 6e-3, "b"},
+                    {"full", lb, "yield", 1, 1e-2, 6e-3, "c"},
+                    {"fast", lb, "plateau", 2, 1e-3, 6e-4, "d"},
+                    {"full", "impact/*", "order_s_xx", std::nullopt, 0.3, 0.35, "e"}};
+  MemberCheck c;
+  c.member = lb;
+  c.misses = {{"plateau", "region 2", 2, 5e-3, 1e-4, false}, {"yield", "region 1", 1, 2e-3, 1e-3, true}};
+  MemberCheck i;
+  i.member = "impact/tantalum-beryllium/overdriven";
+  i.misses = {{"order_s_xx", "s_xx", std::nullopt, 0.34, 0.5, true}};
+  const auto stale = stale_shortfalls(fam, fam.tier("full"), {c, i});
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(stale[0].reason, "b");  // region 1's plateau: no miss there now
+  EXPECT_TRUE(stale_shortfalls(fam, fam.tier("full"), {c}).size() == 2u);  // and the class's order one
+}
+
 // The report lists the default's shortfalls under their diagnoses, each reason once, from the
 // family file (their one home): no shortfall is dropped, and each shows its region.
 TEST(Families, TheShortfallListGroupsEveryShortfallUnderItsReasonOnce) {

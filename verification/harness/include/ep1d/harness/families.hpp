@@ -155,6 +155,13 @@ struct MemberCheck {
   [[nodiscard]] bool passed() const noexcept;  ///< ran, and every miss is a known shortfall
 };
 
+/// The shortfalls of `tier` that concern none of `checks`' misses (no miss of their member, criterion
+/// and region, within the bound or not). Once the whole tier has run with the default scheme on its
+/// own ladder these are stale: the member got better, and the recorded bound would excuse a
+/// regression back to it. `ep1d family check` fails on them (re-record with record_shortfalls.py).
+[[nodiscard]] std::vector<Shortfall> stale_shortfalls(const FamilySpec& spec, const FamilyTier& tier,
+                                                      const std::vector<MemberCheck>& checks);
+
 /// Runs one member's ladder (the tier's, or `cells` when given) with the `sets` applied and checks it
 /// against the tier's criteria and shortfalls (which are the default scheme's: with `sets`, or with
 /// another ladder, the misses are reported and none is "known").
