@@ -16,8 +16,9 @@ fam=json.load(open(fam_path))
 if ('deep' in fam['tiers']) != (deep_json is not None):
     raise SystemExit("the family has a deep tier: pass its check's JSON too" if deep_json is None else "the family has no deep tier")
 REASON_SHOCK=("behind a strong plastic or overdriven shock the passage of the captured shock leaves each cell a small density "
-  "overshoot (~1e-4) that relaxes elastically and unloads the plastic zone: the yield deficit is that overshoot times (4/3) mu / "
-  "(2 Y0 / 3) (up to ~1e3 for these metals). It is an imprint set by the shock's phase against the mesh (an odd-even pattern in "
+  "overshoot that relaxes elastically and unloads the plastic zone: the yield deficit is that overshoot times (4/3) mu / "
+  "(2 Y0 / 3) (up to ~1e3 for these metals: 915 for beryllium, where a cell behind the 1000 m/s beryllium -> molybdenum shock "
+  "is 3.2e-3 inside the yield surface after a relative overshoot of 3.5e-6 in rho, ~4e-5 of the shock's jump). It is an imprint set by the shock's phase against the mesh (an odd-even pattern in "
   "rho and s_xx at constant sigma and u), frozen in the Lagrangian frame (a material mode: zero speed, no numerical diffusion); "
   "it does not fall with N, and is the same with every Riemann solver (the exact one included), first-order Godunov, CFL 0.2 "
   "and every WENO3 weight (z-hybrid and z-squared the smallest measured; z4 up to 0.85, liu 0.14); the sigma, u and rho "

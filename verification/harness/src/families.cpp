@@ -647,8 +647,8 @@ std::string shortfalls_markdown(const FamilySpec& spec) {
     return os.str();
   };
   std::ostringstream md;
-  md << "Each: tier, member, criterion (and the region: the exact solution's constant state, by index in x), measured at"
-        " the tier's finest N, and the bound it is held to.\n\n";
+  md << "Each: tier, member, criterion (and the region: the exact solution's constant state, by index in x), the value"
+        " measured at the tier's finest N (an order: over its ladder), and the bound it is held to.\n\n";
   std::vector<std::string> reasons;
   for (const Shortfall& x : spec.shortfalls)
     if (std::find(reasons.begin(), reasons.end(), x.reason) == reasons.end()) reasons.push_back(x.reason);
@@ -658,8 +658,15 @@ std::string shortfalls_markdown(const FamilySpec& spec) {
       if (x.reason != reasons[r]) continue;
       md << "   - " << x.tier << ", `" << x.member << "`, " << x.criterion;
       if (x.region) md << ", region " << *x.region;
-      md << ": " << (x.criterion == "falling" ? sci(x.measured, 1) + " (not falling)" : sci(x.measured, 2) + " (bound " + sci(x.bound, 2) + ")")
-         << "\n";
+      md << ": ";
+      if (x.criterion == "falling") {
+        md << sci(x.measured, 1) << " (not falling)";
+      } else if (x.criterion.starts_with("order")) {
+        md << std::fixed << std::setprecision(2) << x.measured << " (held to >= " << x.bound << ")" << std::defaultfloat;
+      } else {
+        md << sci(x.measured, 2) << " (held to <= " << sci(x.bound, 2) << ")";
+      }
+      md << "\n";
     }
   }
   return md.str();
