@@ -33,8 +33,10 @@ REASON_STARTUP=("the state between lead's plastic release fan and its contact wi
   "p; a start-up error narrows with N but keeps its amplitude) rides with the captured fan's tail, and each cell the tail "
   "leaves is recompressed by it and unloads elastically by ~0.25 of it (1.6e3 Pa of 5.3e6 at N = 6400; lead's 2 Y0 / 3 is "
   "under 1e-2 of its pressure, so this is 2e-6 of sigma). u, sigma and rho converge (1e-6); the deficit grows with N as the "
-  "scheme's dissipation falls, and is the same with every WENO3 weight, first-order Godunov (4e-4 at N = 3200 and 6400), the "
-  "exact Riemann solver and CFL 0.2. It is absent from a lead-lead separation and from a run started from the exact solution "
+  "scheme's dissipation falls, and is the same with z-squared's weights, average-rate, cell-widths and CFL 0.2 (3.0e-4 to "
+  "3.1e-4 at N = 6400), first-order Godunov (4e-4 at N = 3200 and 6400) and the exact Riemann solver (9.9e-4 at 3200); the "
+  "other weights leave larger errors of their own there (z 6.3e-4, liu-relative 2.8e-3, z4 6.4e-3, js 6.4e-2, liu 0.14 at N = "
+  "6400). It is absent from a lead-lead separation and from a run started from the exact solution "
   "at t = 0.1 us: a start-up error, kept by the plastic model's path dependence where a fluid would let it pass")
 REASON_FREE=("the state behind a free surface's plastic release fan, on the tension yield surface: each cell keeps the "
   "yield deficit that its passage through the captured fan left (the plastic model's path dependence: a compressive wiggle "
