@@ -127,9 +127,7 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
   if (!stale.empty()) {
     md << "\n" << stale.size() << " stale shortfall" << (stale.size() == 1 ? "" : "s")
        << " (concerning no miss: the member got better; re-record them with verification/families/record_shortfalls.py):\n";
-    for (const auto& s : stale)
-      md << "- " << s.tier << ", `" << s.member << "`, " << s.criterion << (s.region ? ", region " + std::to_string(*s.region) : "")
-         << " (bound " << s.bound << ")\n";
+    for (const auto& s : stale) md << "- " << harness::label(s) << " (bound " << s.bound << ")\n";
   }
   if (const auto out = args.value("out")) {
     io::OrderedJson j{{"family", spec.name}, {"seed", spec.seed}, {"cells", cells}, {"sets", sets}};
@@ -137,12 +135,7 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
     for (const auto& c : checks) list.push_back(harness::to_json(c));
     j["members"] = list;
     io::OrderedJson st = io::OrderedJson::array();
-    for (const auto& s : stale) {
-      io::OrderedJson e = {{"tier", s.tier}, {"member", s.member}, {"criterion", s.criterion}};
-      if (s.region) e["region"] = *s.region;
-      e["bound"] = s.bound;
-      st.push_back(std::move(e));
-    }
+    for (const auto& s : stale) st.push_back(harness::to_json(s));
     j["stale_shortfalls"] = st;
     io::write_file_atomic(*out, j.dump(1) + "\n");
   }

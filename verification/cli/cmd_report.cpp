@@ -9,13 +9,15 @@
 namespace ep1d::cli {
 namespace {
 
-constexpr std::array<OptionSpec, 5> kOptions{{
+constexpr std::array<OptionSpec, 6> kOptions{{
     {.name = "out-dir", .value = "DIR", .help = "where to write the reports (default: reports)"},
     {.name = "scenes-dir", .value = "DIR", .help = "scene files (default: verification/scenes)"},
     {.name = "golden-dir", .value = "DIR", .help = "goldens, for the fine-mesh references (default: golden)"},
     {.name = "cases", .value = "FILE",
      .help = "Riemann cases file (default: verification/scenes/riemann/paper-cases.jsonl)"},
     {.name = "threads", .value = "N", .help = "parallel runs (default 2)"},
+    {.name = "callgrind", .value = "FILE",
+     .help = "callgrind counts to report (ctest/callgrind-cell-step.sh's JSON), copied to DIR/data/callgrind.json (default: the copy there)"},
 }};
 
 constexpr std::array<UsageForm, 1> kForms{{{.name = "report"}}};
@@ -27,6 +29,7 @@ int run(std::span<const std::string> argv) {
   spec.scenes_dir = args.value("scenes-dir").value_or(spec.scenes_dir);
   spec.golden_dir = args.value("golden-dir").value_or(spec.golden_dir);
   spec.riemann_cases = args.value("cases").value_or(spec.riemann_cases);
+  spec.callgrind = args.value("callgrind").value_or("");
   if (const auto t = args.value("threads")) spec.threads = static_cast<unsigned>(parse_count(*t, "--threads"));
   const auto headline = harness::write_reports(spec);
   std::cout << "ep1d report: wrote " << spec.out_dir << "/ (index.md, accuracy.md, mhllcep-vs-hllce.md, work-precision.md)\n";

@@ -640,6 +640,19 @@ io::OrderedJson to_json(const MemberCheck& c) {
   return j;
 }
 
+io::OrderedJson to_json(const Shortfall& s) {
+  io::OrderedJson j = {{"tier", s.tier}, {"member", s.member}, {"criterion", s.criterion}};
+  if (s.region) j["region"] = *s.region;
+  j["bound"] = s.bound;
+  j["measured"] = s.measured;
+  j["reason"] = s.reason;
+  return j;
+}
+
+std::string label(const Shortfall& s) {
+  return s.tier + ", `" + s.member + "`, " + s.criterion + (s.region ? ", region " + std::to_string(*s.region) : "");
+}
+
 std::string shortfalls_markdown(const FamilySpec& spec) {
   const auto sci = [](double v, int digits) {
     std::ostringstream os;
@@ -656,9 +669,7 @@ std::string shortfalls_markdown(const FamilySpec& spec) {
     md << r + 1 << ". " << reasons[r] << ".\n";
     for (const Shortfall& x : spec.shortfalls) {
       if (x.reason != reasons[r]) continue;
-      md << "   - " << x.tier << ", `" << x.member << "`, " << x.criterion;
-      if (x.region) md << ", region " << *x.region;
-      md << ": ";
+      md << "   - " << label(x) << ": ";
       if (x.criterion == "falling") {
         md << sci(x.measured, 1) << " (not falling)";
       } else if (x.criterion.starts_with("order")) {

@@ -15,3 +15,7 @@ ep1d_add_gtest(ep1d_cli_usage_tests
 add_test(NAME cli.readme_usage
   COMMAND ${PROJECT_SOURCE_DIR}/ctest/check-readme-usage.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ep1d>)
 set_tests_properties(cli.readme_usage PROPERTIES LABELS "cli" TIMEOUT 30)
+# ep1d family check's stale-shortfall rule: judged over a whole tier with the default scheme only.
+ep1d_add_gtest(ep1d_cli_family_tests
+  SOURCES cli_family_test.cpp
+  LABELS unit cli harness)

@@ -204,5 +204,21 @@ TEST(CliArgs, GoldenValuesAndFilesAreBadInputNamedOnce) {
   EXPECT_EQ(missing.err.find(file, first + file.size()), std::string::npos) << missing.err;
 }
 
+TEST(CliArgs, ReportChecksItsCallgrindFileBeforeWritingAnything) {
+  // A missing file, and JSON that is not callgrind counts: exit 2 naming the file, and no reports
+  // folder (the counts are read before the campaign starts).
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ep1d-report-callgrind-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "not-counts.json") << "{\"cells\": 400}\n";
+  for (const std::string name : {"missing.json", "not-counts.json"}) {
+    const std::string file = (dir / name).string();
+    const CliResult r = run({"report", "--out-dir", (dir / "reports").string(), "--callgrind", file});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, file)) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "reports")) << name;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ep1d

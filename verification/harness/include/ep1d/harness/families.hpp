@@ -170,6 +170,11 @@ struct MemberCheck {
                                        unsigned threads);
 
 [[nodiscard]] io::OrderedJson to_json(const MemberCheck& c);
+/// A shortfall as its file records it: tier, member, criterion, region (when it has one), bound,
+/// measured value and reason.
+[[nodiscard]] io::OrderedJson to_json(const Shortfall& s);
+/// What a shortfall concerns, for a Markdown line: "tier, `member`, criterion" and ", region k".
+[[nodiscard]] std::string label(const Shortfall& s);
 /// The family's recorded shortfalls as a Markdown list, one item per diagnosis (reason, in the order
 /// of the file) with the tier, member, criterion, region, measured value and bound of each.
 [[nodiscard]] std::string shortfalls_markdown(const FamilySpec& spec);

@@ -23,6 +23,9 @@ struct ReportSpec {
   std::string riemann_cases = "verification/scenes/riemann/paper-cases.jsonl";
   std::string plot_script = "reports/plot.py";  ///< run with /usr/bin/python3 when present
   unsigned threads = 2;
+  /// Callgrind counts (ctest/callgrind-cell-step.sh's JSON) to report, copied to out_dir/data/
+  /// callgrind.json; empty: the copy already there, if any.
+  std::string callgrind;
 };
 
 /// Runs the campaign and writes the reports; returns the headline lines (also in index.md).
