@@ -268,15 +268,15 @@ TEST(SmoothOrders, PrimitiveVariablesWithTheEosOfTheAveragesAreSecondOrderAsDecl
 TEST(SmoothOrders, TheDefaultHybridWeightsAreThirdOrder) {
   // The default z-hybrid weights are z4's in a material without a jump that is strong for it
   // (reconstruction.hpp, ZHybrid). On this smooth problem the sensor's jumps are O(1/N) of the
-  // fields' ranges, and its one blend covers the whole (periodic) material: part z-squared's weights
-  // in every cell at N = 50 (J ~ pi/N = 0.06, b ~ 0.45), less at 100 and 200, none from N = 400 on
-  // (z4's: L1 rho 1.29e-7 at N = 400, 1.59e-8 at 800). Measured L1 orders 2.29-7.23, Linf
-  // 1.13-9.42 over N = 50 -> 800 (the coarse levels' orders are the blend switching off, not an
-  // asymptote: u's 2.29 between 50 and 100 is the lowest), and 3.01-3.03 in every field and norm
-  // between 400 and 800. Bounds: every level L1 2.2 and Linf 1.0 (below the blend's switch-off);
-  // the last level L1 and Linf 2.9, so a sensor that fires on resolved smooth data (z-squared's
-  // second order) fails.
-  check_design({"smooth-default-3200", 2.2, 1.0, nullptr, 0.0});
+  // fields' ranges, and its one blend covers the whole (periodic) material: part z-squared's factors
+  // in every cell at N = 50 (J ~ pi/N = 0.06: b at or near its cap of 1/2), less at 100 and 200,
+  // none from N = 400 on (z4's: L1 rho 1.29e-7 at N = 400, 1.59e-8 at 800). Measured L1 orders
+  // 2.15-7.23, Linf 1.12-9.42 over N = 50 -> 800 (the coarse levels' orders are the blend switching
+  // off, not an asymptote: u's 2.15 between 50 and 100 is the lowest, its N = 50 error 1.07e-3), and
+  // 3.01-3.03 in every field and norm between 400 and 800. Bounds: every level L1 2.1 and Linf 1.0
+  // (below the blend's switch-off); the last level L1 and Linf 2.9, so a sensor that fires on
+  // resolved smooth data (z-squared's second order) fails.
+  check_design({"smooth-default-3200", 2.1, 1.0, nullptr, 0.0});
   const json study = load("accuracy-smooth-default-3200.json");
   for (const char* f : kSmoothFields) {
     EXPECT_GE(study["fields"][f]["L1_order"].back().get<double>(), 2.9) << f;

@@ -92,29 +92,29 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, HardScene,
     ::testing::Values(
         // Overdriven impacts: one shock each way (the plastic shock outruns the precursor).
-        Case{"overdriven-al-al", {}, {5.478e-03, 2.199e-03, 4.023e-03, 2.378e-02, 4.133e-03}, {0.0002, 0.0000, 0.0002, 0.0000, 0.0002}},
-        Case{"overdriven-cu-al", {}, {7.606e-04, 2.307e-03, 4.648e-03, 1.647e-02, 4.744e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
+        Case{"overdriven-al-al", {}, {5.443e-03, 2.188e-03, 3.997e-03, 2.244e-02, 4.108e-03}, {0.0001, 0.0000, 0.0001, 0.0000, 0.0001}},
+        Case{"overdriven-cu-al", {}, {7.484e-04, 2.279e-03, 4.582e-03, 1.574e-02, 4.676e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
         // Strong release: elastic precursors and plastic fans into ~4 GPa tension.
-        Case{"separation-cu", {}, {8.099e-03, 3.944e-03, 7.880e-03, 1.493e-02, 7.973e-03}, {0.0233, 0.0000, 0.0031, 0.0000, 0.0000}},
+        Case{"separation-cu", {}, {7.759e-03, 3.780e-03, 7.549e-03, 1.454e-02, 7.645e-03}, {0.0230, 0.0000, 0.0027, 0.0000, 0.0000}},
         // Fluid limit: the piston without strength (no post-shock overshoot with the default weights).
-        Case{"fluid-piston", {}, {6.056e-03, 6.016e-03, 6.015e-03, kNA, 6.015e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"sod", {}, {1.964e-03, 3.427e-03, 1.796e-03, kNA, 1.796e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
-        Case{"toro-1", {}, {1.970e-03, 3.452e-03, 1.799e-03, kNA, 1.799e-03}, {0.0000, 0.0020, 0.0000, kNA, 0.0000}},
+        Case{"fluid-piston", {}, {5.651e-03, 5.613e-03, 5.612e-03, kNA, 5.612e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"sod", {}, {1.915e-03, 3.353e-03, 1.757e-03, kNA, 1.757e-03}, {0.0000, 0.0005, 0.0000, kNA, 0.0000}},
+        Case{"toro-1", {}, {1.921e-03, 3.382e-03, 1.761e-03, kNA, 1.761e-03}, {0.0000, 0.0005, 0.0000, kNA, 0.0000}},
         // Toro 2 (the 123 problem): with characteristic WENO3 some reconstructed face states of the
         // near-vacuum centre have c^2 <= 0; those nodes fall back to the cell averages
         // (retry_node_first_order in scheme/lagrangian.cpp).
-        Case{"toro-2", {}, {3.672e-03, 1.910e-02, 3.904e-03, kNA, 3.904e-03}, {0.0024, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"toro-2", {"scheme.variables=primitive"}, {3.421e-03, 1.301e-02, 6.099e-03, kNA, 6.099e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
-        Case{"toro-3", {}, {8.124e-04, 2.531e-03, 1.062e-03, kNA, 1.062e-03}, {0.0098, 0.0020, 0.0000, kNA, 0.0000}},
-        Case{"toro-4", {}, {9.039e-04, 2.589e-03, 1.103e-03, kNA, 1.103e-03}, {0.0088, 0.0030, 0.0000, kNA, 0.0000}},
-        // Toro 5: the density overshoots by 16.6 % at the contact (the Lagrangian scheme's start-up error of
-        // two colliding shocks; 8 % with the liu weights, the only hard scene the default weights make worse, as z-squared did).
-        Case{"toro-5", {}, {2.926e-03, 1.906e-03, 2.092e-03, kNA, 2.092e-03}, {0.1660, 0.0000, 0.0117, kNA, 0.0117}},
+        Case{"toro-2", {}, {3.626e-03, 1.831e-02, 3.854e-03, kNA, 3.854e-03}, {0.0024, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-2", {"scheme.variables=primitive"}, {3.402e-03, 1.284e-02, 6.061e-03, kNA, 6.061e-03}, {0.0000, 0.0000, 0.0000, kNA, 0.0000}},
+        Case{"toro-3", {}, {7.975e-04, 2.437e-03, 1.020e-03, kNA, 1.020e-03}, {0.0089, 0.0007, 0.0000, kNA, 0.0000}},
+        Case{"toro-4", {}, {8.852e-04, 2.493e-03, 1.061e-03, kNA, 1.061e-03}, {0.0061, 0.0020, 0.0000, kNA, 0.0000}},
+        // Toro 5: the density overshoots by 19.3 % at the contact (the Lagrangian scheme's start-up error of
+        // two colliding shocks; 8 % with the liu weights, the only hard scene the default weights make worse, as z-squared's do).
+        Case{"toro-5", {}, {2.920e-03, 1.912e-03, 2.088e-03, kNA, 2.088e-03}, {0.1928, 0.0000, 0.0081, kNA, 0.0081}},
         // Extreme impedance ratio (~3000): ideal gas against copper. The velocity jump is small (the
-        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 2.7 % of it (2.0 % with z-squared, 16 % with
-        // the liu weights). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
-        Case{"gas-drives-copper", {}, {2.336e-06, 1.072e-02, 3.243e-03, 4.647e-03, 4.644e-03}, {0.0000, 0.0267, 0.0000, 0.0000, 0.0000}},
-        Case{"piston-cfl09", {}, {6.458e-03, 6.431e-03, 6.447e-03, 6.647e-03, 6.439e-03}, {0.0012, 0.0000, 0.0049, 0.0000, 0.0000}}),
+        // copper is nearly a wall: u* = 2.37 m/s), and the gas rarefaction rings by 0.06 % of it (2.0 % with z-squared's
+        // weights alone, 16 % with the liu weights). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
+        Case{"gas-drives-copper", {}, {2.247e-06, 1.056e-02, 3.120e-03, 4.469e-03, 4.466e-03}, {0.0000, 0.0006, 0.0000, 0.0000, 0.0000}},
+        Case{"piston-cfl09", {}, {6.272e-03, 6.279e-03, 6.260e-03, 7.231e-03, 6.320e-03}, {0.0002, 0.0000, 0.0039, 0.0000, 0.0000}}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string n = p.param.scene;
       if (!p.param.sets.empty()) n += "_primitive";

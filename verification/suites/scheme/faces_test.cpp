@@ -48,33 +48,33 @@ std::vector<double> step(std::size_t n, std::size_t at, double lo, double hi) {
 double blend(const Row& r, std::size_t begin, std::size_t end) { return z_hybrid_segment_blend(r.cells(), {begin, end, 0}); }
 
 // Smooth data resolved by N cells have neighbour jumps of pi/N of the range (a sine): z4's weights
-// alone (b = 0) once pi/N < lo = 0.03 (N >= 105), z-squared's alone once pi/N >= hi = 0.1 (N <= 31),
-// a blend between.
+// alone (b = 0) once pi/N < lo = 0.03 (N >= 105), the largest share of z-squared's (b = b_max) from
+// pi/N = (lo + hi) / 2 (the smoothstep's half; N <= 48), a blend between.
 TEST(ZHybridSensor, SmoothDataGetZ4sWeightsOnceResolved) {
   for (std::size_t n : {128u, 400u, 3200u}) {
     const Row r(sine(n, 50.0, 10.0), sine(n, 1e9, -2e9));
     EXPECT_EQ(blend(r, 0, n), 0.0) << n;
   }
   const Row coarse(sine(24, 50.0, 10.0), sine(24, 1e9, -2e9));
-  EXPECT_EQ(blend(coarse, 0, 24), 1.0);
+  EXPECT_EQ(blend(coarse, 0, 24), ZHybrid::b_max);
   const Row between(sine(60, 50.0, 10.0), sine(60, 1e9, -2e9));  // pi/60 = 0.052
   EXPECT_GT(blend(between, 0, 60), 0.0);
-  EXPECT_LT(blend(between, 0, 60), 1.0);
+  EXPECT_LT(blend(between, 0, 60), ZHybrid::b_max);
 }
 
 // A captured shock: a jump of its field's whole range (here in sigma alone, or in u alone) between
-// two neighbours anywhere in the segment sets b = 1 for the whole segment, the cells far from it
-// included (one blend per material).
-TEST(ZHybridSensor, ACapturedJumpInUOrSigmaAnywhereInTheMaterialGivesZSquaredsWeights) {
+// two neighbours anywhere in the segment sets b = b_max for the whole segment, the cells far from
+// it included (one blend per material).
+TEST(ZHybridSensor, ACapturedJumpInUOrSigmaAnywhereInTheMaterialGivesZSquaredsShare) {
   const std::size_t n = 800;
   const Row in_sigma(std::vector<double>(n, 100.0), step(n, 700, -1e10, -2e8));
-  EXPECT_EQ(blend(in_sigma, 0, n), 1.0);
+  EXPECT_EQ(blend(in_sigma, 0, n), ZHybrid::b_max);
   const Row in_u(step(n, 5, 0.0, 300.0), std::vector<double>(n, -1e9));
-  EXPECT_EQ(blend(in_u, 0, n), 1.0);
+  EXPECT_EQ(blend(in_u, 0, n), ZHybrid::b_max);
   // smeared over ten cells the jumps are a tenth of the range: still above hi
   std::vector<double> ramp(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) ramp[i] = i < 400 ? 0.0 : i >= 410 ? 300.0 : 30.0 * static_cast<double>(i - 400);
-  EXPECT_EQ(blend(Row(ramp, std::vector<double>(n, -1e9)), 0, n), 1.0);
+  EXPECT_EQ(blend(Row(ramp, std::vector<double>(n, -1e9)), 0, n), ZHybrid::b_max);
 }
 
 // The sensor reads the segment's own cells only: a jump across its end (another material, whose
@@ -88,7 +88,7 @@ TEST(ZHybridSensor, TheSensorReadsOnlyTheSegmentsCells) {
   }
   const Row r(u, sigma);
   EXPECT_EQ(blend(r, 0, 400), 0.0);
-  EXPECT_EQ(blend(r, 400, n), 1.0);
+  EXPECT_EQ(blend(r, 400, n), ZHybrid::b_max);
 }
 
 // Invariant under the fields' units and offsets (it compares each jump with its field's range), and

@@ -376,14 +376,17 @@ TEST(Weno3ZHybrid, FourFieldIncrementsMatchTheScalarReference) {
 }
 
 TEST(Weno3ZHybrid, TheBlendRisesSmoothlyBetweenItsThresholds) {
-  // b(J) = smoothstep on [lo, hi]: 0 up to lo (smooth data, z4), 1 from hi (a strong jump,
-  // z-squared), continuous and non-decreasing between, so that a stencil drifting across the
-  // threshold changes its weights continuously.
+  // b(J) = smoothstep on [lo, hi], capped at b_max: 0 up to lo (smooth data, z4), b_max = 1/2 from
+  // the smoothstep's half (a strong jump: half z4's factors, half z-squared's), continuous and
+  // non-decreasing between, so that a stencil drifting across the threshold changes its weights
+  // continuously.
+  static_assert(ZHybrid::b_max == 0.5);
   EXPECT_EQ(z_hybrid_blend(0.0), 0.0);
   EXPECT_EQ(z_hybrid_blend(ZHybrid::lo), 0.0);
-  EXPECT_EQ(z_hybrid_blend(ZHybrid::hi), 1.0);
-  EXPECT_EQ(z_hybrid_blend(1.0), 1.0);
   EXPECT_DOUBLE_EQ(z_hybrid_blend(0.5 * (ZHybrid::lo + ZHybrid::hi)), 0.5);
+  EXPECT_LT(z_hybrid_blend(0.45 * (ZHybrid::lo + ZHybrid::hi)), 0.5);
+  EXPECT_EQ(z_hybrid_blend(ZHybrid::hi), ZHybrid::b_max);
+  EXPECT_EQ(z_hybrid_blend(1.0), ZHybrid::b_max);
   double last = 0.0;
   for (int k = 0; k <= 1000; ++k) {
     const double b = z_hybrid_blend(ZHybrid::lo + (ZHybrid::hi - ZHybrid::lo) * k / 1000.0);

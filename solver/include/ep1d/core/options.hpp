@@ -8,9 +8,9 @@
 //   elastic precursors; the four-point z4 weights fix those and are third order on smooth data, but
 //   ring behind strong plastic shocks and unload the plastic zone inside the yield surface;
 //   `z-squared` does not ring there but is second order on smooth data. The default `z-hybrid` is z4
-//   with z-squared's indicator in a material that carries a jump strong for it (a captured shock;
-//   scheme/reconstruction.hpp, ZHybrid): third order on smooth data, and on the scene families
-//   (verification/families) it meets the criteria on as many members as z-squared, to N = 6400;
+//   blended half and half with z-squared in a material that carries a jump strong for it (a captured
+//   shock; scheme/reconstruction.hpp, ZHybrid): third order on smooth data, and on the scene
+//   families (verification/families) it meets the criteria on more members than either, to N = 6400;
 // - the WENO3 mesh coefficients (`cell-widths`: the paper's uniform-mesh ones are second order on
 //   the Lagrangian mesh, whose widths follow the density) and
 // - the stress update (`average-rate`: (4.15) with the covariance term of the cell's volume average
@@ -66,7 +66,7 @@ inline constexpr std::array<Choice<WenoWeights>, 7> kWenoWeights{{
     {"liu-relative", WenoWeights::liu_relative, "liu indicators with eps = 1e-6 (q0^2 + q1^2): scale-invariant (weights from the data's shape only); second order at face-centred extrema of smooth data"},
     {"z4", WenoWeights::z4, "ep1d's four-point weights: WENO-Z form, power 2, tau = squared third difference of the 4 cells about the face, floor 1e-2 of their squared differences (scale-invariant; third order at critical points); rings behind strong plastic shocks, which unloads the plastic zone: it does NOT converge there (s_xx 2-5 % inside the yield surface behind the 300 m/s steel-304 -> nickel impact at N = 3200 and 6400)"},
     {"z-squared", WenoWeights::z_squared, "z4's form and floor with the WENO3-Z tau = |beta0 - beta1|: no ringing behind strong plastic shocks (yield deficit 2e-3 where z4 leaves 0.45); SECOND order on smooth data (accuracy scene to N = 800: L1 orders 1.8-2.5, Linf down to 0.6 at the extrema)"},
-    {"z-hybrid", WenoWeights::z_hybrid, "z4's weights, blended into z-squared's in a material whose cells have a neighbour jump in u or sigma of 3-10 % of its range over the material or more (a captured shock): third order on smooth data (accuracy scene: L1 rho 1.3e-7 at N = 400, as z4); z-squared's one-sided weights through and behind strong shocks, where z4 rings (the default)"},
+    {"z-hybrid", WenoWeights::z_hybrid, "z4's weights, blended with z-squared's (at most half and half) in a material whose cells have a neighbour jump in u or sigma of 3-10 % of its range over the material or more (a captured shock): third order on smooth data (accuracy scene: L1 rho 1.3e-7 at N = 400, as z4); half z-squared's factors through and behind shocks, which damp the ringing z4 alone has there (the default)"},
 }};
 constexpr std::span<const Choice<WenoWeights>> choices(WenoWeights) noexcept { return kWenoWeights; }
 constexpr std::string_view choice_kind(WenoWeights) noexcept { return "WENO weights"; }

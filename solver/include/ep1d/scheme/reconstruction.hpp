@@ -153,11 +153,11 @@ struct Z4 {
   return u0 + 0.5 * (g0 * q0 + 2.0 * g1 * q1) / (g0 + 2.0 * g1);
 }
 
-/// WENO3 with hybrid four-point weights (`z-hybrid`): z4's weights in smooth data, z-squared's in a
-/// material that carries a strong jump, blended by a shock sensor read off the cells (not off the
-/// reconstructed field):
+/// WENO3 with hybrid four-point weights (`z-hybrid`): z4's weights in smooth data, half z4's and half
+/// z-squared's in a material that carries a strong jump, blended by a shock sensor read off the cells
+/// (not off the reconstructed field):
 ///   g_k = (1 - b) g_k(z4) + b g_k(z-squared),   alpha_k = d_k g_k,
-///   b = smoothstep((J - lo) / (hi - lo)),   J = max over the neighbouring cells j, j+1 of the
+///   b = min(smoothstep((J - lo) / (hi - lo)), b_max),   J = max over the neighbouring cells j, j+1 of the
 ///   material of |u_{j+1} - u_j| / range(u) and |sigma_{j+1} - sigma_j| / range(sigma),
 /// the ranges taken over the cells of the material (the segment): one blend for the material's
 /// stencils in each stage. Why this separates the two cases z4 and z-squared cannot tell apart from
@@ -166,26 +166,34 @@ struct Z4 {
 ///    range (a sine over the domain: pi/N, 0.06 at N = 50): below lo from N ~ 100 on, so the smooth
 ///    accuracy scene gets z4 and its third order (L1 rho 1.3e-7 at N = 400 against z-squared's 9.5e-6);
 ///  - a captured shock that dominates its material's field has jumps of a third of the range or more
-///    in the cells of its transition: z-squared's one-sided weights in the whole material. Not only
-///    near the shock: z4's weights anywhere behind a plastic shock feed a ringing of the captured
-///    shock that grows over the cells the shock travels and then imprints ~1e-4 of the yield stress
-///    on each cell it passes, so a sensor over a finite window of cells about the stencil only
-///    delays its onset to a finer N (the family's deep tier, verification/families/impacts.json,
-///    runs past N = 3200 to hold this);
-///  - z-squared also in the release fans of a shocked material, whose edges z4 rings at too.
+///    in the cells of its transition: z-squared's factors in the whole material. Not only near the
+///    shock: z4's weights alone anywhere behind a plastic shock feed a ringing of the captured shock
+///    that grows over the cells the shock travels and then imprints ~1e-4 of the yield stress on
+///    each cell it passes, so a sensor over a finite window of cells about the stencil only delays
+///    its onset to a finer N (the family's deep tier, verification/families/impacts.json, runs past
+///    N = 3200 to hold this);
+///  - z-squared also in the release fans of a shocked material, whose edges z4 rings at too;
+///  - at most half of z-squared's factors (b_max): half damp that ringing, and z4's other half keeps
+///    the shocks sharper and the smooth parts of a shocked material (fans, the states between a
+///    precursor and its plastic shock) nearer z4's accuracy, where z-squared alone is second order.
+///    Half is the better choice on most of the family's members and on the shock scenes' L1 errors
+///    (those of the authors' own code are the bound there: verification/scenes/cards); all of
+///    z-squared's factors leave less only behind the strongest shocks and on a few 300 m/s
+///    members (reports/families.md).
 /// The per-member figures, with z-squared's beside them, are in reports/families.md. The thresholds
 /// were chosen on the family and the accuracy scene: a lower lo loses third order on smooth data at
 /// moderate N, a higher one gains nothing on the family. The sensor is not scale-free in the sense of z4
 /// (it compares a jump with its material), but it is invariant under the fields' units and offsets.
 struct ZHybrid {
-  static constexpr double lo = 0.03;  ///< J from which z-squared's factors enter
-  static constexpr double hi = 0.1;   ///< J from which they are used alone
+  static constexpr double lo = 0.03;    ///< J from which z-squared's factors enter
+  static constexpr double hi = 0.1;     ///< J at which the smoothstep reaches 1
+  static constexpr double b_max = 0.5;  ///< z-squared's largest share of the factors
 };
 
 /// z-hybrid's blend b from the material's largest relative jump J (ZHybrid).
 [[nodiscard]] constexpr double z_hybrid_blend(double jump) noexcept {
   const double t = std::clamp((jump - ZHybrid::lo) / (ZHybrid::hi - ZHybrid::lo), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
+  return std::min(t * t * (3.0 - 2.0 * t), ZHybrid::b_max);
 }
 
 [[nodiscard]] inline double weno3_zhybrid(double um, double u0, double up, double upp, double noise,
