@@ -247,6 +247,43 @@ PublishedTable parse_published(const io::Json& j, const std::string& path) {
   return t;
 }
 
+AuthorsTable parse_authors(const io::Json& j, const std::string& path) {
+  io::ObjectReader r(j, path);
+  AuthorsTable t;
+  t.source = r.string("source");
+  if (t.source.empty()) throw InputError(r.path("source"), "say what was run and how the figures were taken");
+  t.cells = increasing_cells(r.at("cells"), r.path("cells"));
+  const io::Json& l1 = r.at("l1");
+  if (!l1.is_object() || l1.empty()) throw InputError(r.path("l1"), "expected an object {field: [L1 per N]}");
+  io::ObjectReader fields(l1, r.path("l1"));
+  for (const auto& [key, v] : l1.items()) {
+    const Field f = parse_choice<Field>(key, fields.path(key));
+    if (std::find(std::begin(kMeasuredFields), std::end(kMeasuredFields), f) == std::end(kMeasuredFields))
+      throw InputError(fields.path(key), "not a measured field; expected " +
+                                           name_list(kMeasuredFields, [](Field x) { return name_of(x); }));
+  }
+  for (Field f : kMeasuredFields) {
+    const std::string key(name_of(f));
+    if (const io::Json* v = fields.find(key)) t.l1.push_back({f, positive_list(*v, fields.path(key), t.cells.size())});
+  }
+  fields.finish();
+  const io::Json& bounds = r.at("bounds");
+  if (!bounds.is_array() || bounds.empty()) throw InputError(r.path("bounds"), "expected an array of bounds");
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    io::ObjectReader b(bounds[i], io::index_path(r.path("bounds"), i));
+    AuthorsBound x;
+    x.variant = variant_name(b, "variant");
+    for (const auto& o : t.bounds)
+      if (o.variant == x.variant) throw InputError(b.path("variant"), "variant \"" + x.variant + "\" bounded twice");
+    if (const io::Json* k = b.find("times")) x.times = io::require_positive(io::read_number(*k, b.path("times")), b.path("times"));
+    x.why = b.string("why");
+    b.finish();
+    t.bounds.push_back(std::move(x));
+  }
+  r.finish();
+  return t;
+}
+
 }  // namespace
 
 const PublishedField& PublishedTable::at(Field field) const {
@@ -333,6 +370,7 @@ SceneCard load_scene_card(const std::string& scenes_dir, const std::string& scen
     if (const io::Json* b = r.find("exact_bounds")) card.exact_bounds = parse_bounds(*b, r.path("exact_bounds"));
     if (const io::Json* rep = r.find("report")) card.report = parse_report(*rep, r.path("report"), card.ladders);
     if (const io::Json* p = r.find("published")) card.published = parse_published(*p, r.path("published"));
+    if (const io::Json* a = r.find("authors")) card.authors = parse_authors(*a, r.path("authors"));
     r.finish();
   } catch (const InputError& e) {
     throw e.in_file(file);

@@ -35,18 +35,31 @@ TEST(SceneCards, EverySceneOfTheRepositoryHasAValidCard) {
 
 TEST(SceneCards, TheRepositorysCardsCarryTheirPromises) {
   // The order bands and bounds the scheme suites generate their tests from (convergence_test.cpp,
-  // exact_comparison_test.cpp): 43 bands on the four shock scenes with exact solutions, 4 bounds.
+  // exact_comparison_test.cpp): 43 bands on the four shock scenes with exact solutions, 1 bound, and
+  // the authors' tables of piston and impact-plastic (every measured field, N = 200 ... 1600), each
+  // holding the default and z4.
   std::size_t bands = 0, bounds = 0;
+  std::vector<std::string> tabled;
   for (const auto& card : ep1d::harness::load_scene_cards(EP1D_SCENES_DIR)) {
     bands += card.bands.size();
     bounds += card.exact_bounds.size();
+    if (card.authors) {
+      tabled.push_back(card.scene);
+      EXPECT_EQ(card.authors->cells, (std::vector<std::size_t>{200, 400, 800, 1600})) << card.scene;
+      EXPECT_EQ(card.authors->l1.size(), 4u) << card.scene;
+      ASSERT_EQ(card.authors->bounds.size(), 2u) << card.scene;
+      EXPECT_EQ(card.authors->bounds[0].variant, "default") << card.scene;
+      EXPECT_EQ(card.authors->bounds[0].times, 1.0) << card.scene << ": the default is never behind the authors";
+      for (const auto& b : card.authors->bounds) EXPECT_FALSE(b.why.empty()) << card.scene << " " << b.variant;
+    }
     for (const auto& b : card.bands) {
       EXPECT_EQ(card.ladder(b.ladder).reference.kind, ep1d::harness::ReferenceKind::exact) << card.scene;
       EXPECT_EQ(b.min_order.size(), 4u) << card.scene << " " << b.variant << ": every band holds rho, u, p, s_xx";
     }
   }
   EXPECT_EQ(bands, 43u);
-  EXPECT_EQ(bounds, 4u);
+  EXPECT_EQ(bounds, 1u);
+  EXPECT_EQ(tabled, (std::vector<std::string>{"impact-plastic", "piston"}));
   const auto piston = load_scene_card(EP1D_SCENES_DIR, "piston");
   ASSERT_TRUE(piston.acceptance.has_value());
   EXPECT_EQ(piston.acceptance->for_reconstruction(ep1d::Reconstruction::weno3), 0.8);
@@ -218,6 +231,33 @@ TEST_F(BadCard, LaddersBandsBoundsAndReportsAreStrictToo) {
   expect(R"("exact_bounds": [{"name": "b", "variant": "mhllcep", "cells": 400, "max_l1": 1, "why": "w"},)"
          R"( {"name": "b", "variant": "hllce", "cells": 400, "max_l1": 1, "why": "w"}])",
          "exact_bounds[1].name");
+  const auto authors = [](const std::string& table, const std::string& bounds) {
+    return R"("authors": {"source": "s", "cells": [200, 400], )" + table + R"(, "bounds": )" + bounds + "}";
+  };
+  const std::string table = R"("l1": {"rho": [0.4, 0.2], "u": [0.2, 0.1]})";
+  const std::string bound = R"([{"variant": "default", "why": "w"}])";
+  EXPECT_EQ(load(R"({"scene": "demo", "golden": {"fast": ["mhllcep"]}, )" + authors(table, bound) + "}"), "");
+  {
+    const auto c = load_scene_card(dir_.string(), "demo");
+    ASSERT_TRUE(c.authors.has_value());
+    ASSERT_EQ(c.authors->l1.size(), 2u);
+    EXPECT_EQ(c.authors->l1[1].field, ep1d::harness::Field::u);
+    EXPECT_EQ(c.authors->l1[1].values, (std::vector<double>{0.2, 0.1}));
+    EXPECT_EQ(c.authors->bounds[0].times, 1.0);
+  }
+  expect(authors(R"("l1": {"rho": [0.4]})", bound), "authors.l1.rho: expected 2 values");
+  expect(authors(R"("l1": {"rho": [0.4, -0.2]})", bound), "authors.l1.rho[1]");
+  expect(authors(R"("l1": {"sigma": [0.4, 0.2]})", bound), "authors.l1.sigma: not a measured field");
+  expect(authors(R"("l1": {"rhoo": [0.4, 0.2]})", bound), "did you mean \"rho\"");
+  expect(authors(R"("l1": {})", bound), "authors.l1");
+  expect(authors(table, "[]"), "authors.bounds");
+  expect(authors(table, R"([{"variant": "defualt", "why": "w"}])"), "authors.bounds[0].variant");
+  expect(authors(table, R"([{"variant": "default", "why": "w"}, {"variant": "default", "why": "v"}])"),
+         "authors.bounds[1].variant: variant \"default\" bounded twice");
+  expect(authors(table, R"([{"variant": "default", "times": 0, "why": "w"}])"), "authors.bounds[0].times");
+  expect(authors(table, R"([{"variant": "default"}])"), "authors.bounds[0].why");
+  expect(R"("authors": {"source": "", "cells": [200, 400], )" + table + R"(, "bounds": )" + bound + "}", "authors.source");
+  expect(R"("authors": {"source": "s", "cells": [400, 200], )" + table + R"(, "bounds": )" + bound + "}", "authors.cells");
   expect(ladders + R"(, "report": {"rank": 1, "ladder": "required", "sections": ["scheme-levle"]})",
          "report.sections[0]: unknown report section \"scheme-levle\"; expected \"scheme-level\" or \"work-precision\"");
   expect(ladders + R"(, "report": {"rank": 1.5, "ladder": "required", "sections": ["scheme-level"]})", "report.rank");

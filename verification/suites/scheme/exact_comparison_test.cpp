@@ -1,8 +1,9 @@
 // The scheme against the exact solver (ep1d/exact) on the scenes that are Riemann or half-Riemann
 // problems up to t_end: the error bounds of the scene cards (verification/scenes/cards/SCENE.json,
-// "exact_bounds"; harness/scene_card.hpp: the authors' code's errors, MHLLCEP against HLLCE, each
+// "exact_bounds"; harness/scene_card.hpp: MHLLCEP against HLLCE, each
 // with why), one test per bound named SCENE_BOUND; and a free-surface release (half problem, a
-// scene of its own below). L1 = sum over cells |q - q_exact(x_i)| dx_i at the Eulerian cell centres.
+// scene of its own below). L1 = sum over cells |q - q_exact(x_i)| dx_i at the Eulerian cell centres;
+// the authors' tables (scene_card.hpp, AuthorsTable), at every N of each, in their own measure.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,6 +70,57 @@ TEST_P(ExactComparison, L1ErrorsWithinTheCardsBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cards, ExactComparison, ::testing::ValuesIn(card_bounds()), bound_name);
+
+// The authors' tables (scene_card.hpp, AuthorsTable): each bound at every N of its card's table and
+// for every field of it, in the table's own measure (harness::l1_against_exact_averages).
+struct AuthorsCase {
+  std::string id;  ///< SCENE_VARIANT (dashes as underscores), or "cards" when they fail to load
+  std::string scene;
+  harness::AuthorsTable table;
+  harness::AuthorsBound bound;
+  std::string error;
+};
+
+std::vector<AuthorsCase> authors_cases() {
+  std::vector<AuthorsCase> out;
+  try {
+    for (const auto& card : harness::load_scene_cards(EP1D_SCENES_DIR))
+      if (card.authors)
+        for (const auto& b : card.authors->bounds) {
+          std::string id = card.scene + "_" + b.variant;
+          std::replace(id.begin(), id.end(), '-', '_');
+          out.push_back({id, card.scene, *card.authors, b, {}});
+        }
+  } catch (const InputError& e) {
+    out = {{"cards", {}, {}, {}, e.what()}};
+  }
+  return out;
+}
+
+std::string authors_name(const ::testing::TestParamInfo<AuthorsCase>& info) { return info.param.id; }
+
+class AuthorsComparison : public ::testing::TestWithParam<AuthorsCase> {};
+
+TEST_P(AuthorsComparison, WithinTheBoundAtEveryNAndField) {
+  const AuthorsCase& c = GetParam();
+  ASSERT_TRUE(c.error.empty()) << c.error;
+  ASSERT_FALSE(c.table.l1.empty());
+  for (std::size_t k = 0; k < c.table.cells.size(); ++k) {
+    const std::size_t n = c.table.cells[k];
+    const scheme::Scene sc = test::load_scene(c.scene, harness::variant_sets(c.bound.variant, "variant"), n);
+    const std::array<double, 4> e = harness::l1_against_exact_averages(scheme::run(sc), sc);
+    for (const auto& f : c.table.l1) {
+      const auto i = static_cast<std::size_t>(std::find(std::begin(harness::kMeasuredFields), std::end(harness::kMeasuredFields), f.field) -
+                                              std::begin(harness::kMeasuredFields));
+      const double bound = c.bound.times * f.values[k];
+      std::printf("%s %s N = %zu: L1 %s %.4e, the authors' %.4e (ratio %.3f), bound %.4e\n", c.scene.c_str(),
+                  c.bound.variant.c_str(), n, test::kFieldNames[i], e[i], f.values[k], e[i] / f.values[k], bound);
+      EXPECT_LE(e[i], bound) << test::kFieldNames[i] << " at N = " << n;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cards, AuthorsComparison, ::testing::ValuesIn(authors_cases()), authors_name);
 
 TEST(FreeSurface, ReproducesTheExactRelease) {
   // A copper slab at rest, p = 1 GPa, s = -60 MPa (on the compression yield surface), free on the

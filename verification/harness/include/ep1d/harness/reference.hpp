@@ -89,6 +89,13 @@ struct ExactOnMesh {
 };
 [[nodiscard]] ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene, double t);
 
+/// L1 errors of a run of `scene` in (rho, u, p, s_xx), in that order, against the exact cell
+/// averages on the run's own masses (exact_on_mesh at the run's t): sum_i |q_i - qbar_i| dx_i, dx_i
+/// the run's widths. Where a discontinuity cuts a cell the cell is compared with its exact average,
+/// not with the exact value at its centre (the L1 of the scene cards' exact_bounds); this is the
+/// measure of the authors' tables (scene_card.hpp, AuthorsTable).
+[[nodiscard]] std::array<double, 4> l1_against_exact_averages(const scheme::RunResult& run, const scheme::Scene& scene);
+
 /// Projection of a fine profile onto the coarse profile's cells in the mass coordinate (s_xx weighted
 /// by volume, the other fields by mass; rho = mass / volume).
 [[nodiscard]] Profile project_in_mass(const Profile& fine, const Profile& coarse);

@@ -15,7 +15,10 @@
 //                 variant, each with why;
 //   report        which report sections cover the scene, on which ladder, in which rank;
 //   published     the published values it is compared with (source, normalisation, resolutions,
-//                 norms: Table 5.1 on the accuracy card).
+//                 norms: Table 5.1 on the accuracy card);
+//   authors       the authors' own code's L1 errors at several N, in the measure of
+//                 reference.hpp's l1_against_exact_averages, and the bounds held against them
+//                 (a variant, a factor, why) at every N and field.
 // Nothing else restates them. Cards are strict data: an unknown key, an unknown variant, a ladder
 // that does not increase, a band on an unknown ladder, ... is an InputError naming the file and
 // the field.
@@ -112,6 +115,30 @@ struct ErrorBound {
   std::string why;
 };
 
+/// A field's figures at a table's resolutions.
+struct FieldSeries {
+  Field field;
+  std::vector<double> values;  ///< one per resolution
+};
+
+/// A bound held against the authors' table: at every N of the table and for every field of it,
+/// L1(variant) <= times x the authors' L1.
+struct AuthorsBound {
+  std::string variant;
+  double times = 1.0;
+  std::string why;
+};
+
+/// The authors' own code's L1 errors on the scene against the exact solution, measured like
+/// l1_against_exact_averages (reference.hpp: the exact cell averages on matched masses), and the
+/// bounds the project holds against them.
+struct AuthorsTable {
+  std::string source;               ///< what was run, and how the figures were taken
+  std::vector<std::size_t> cells;   ///< strictly increasing
+  std::vector<FieldSeries> l1;      ///< the measured fields, in kMeasuredFields order
+  std::vector<AuthorsBound> bounds;
+};
+
 /// The report sections a scene appears in.
 inline constexpr std::string_view kReportSections[] = {"scheme-level", "work-precision"};
 
@@ -133,6 +160,7 @@ struct SceneCard {
   std::vector<ErrorBound> exact_bounds;
   std::optional<ReportEntry> report;
   std::optional<PublishedTable> published;
+  std::optional<AuthorsTable> authors;
 
   /// The ladder named `name`; throws InputError naming the card's ladders.
   [[nodiscard]] const Ladder& ladder(std::string_view name) const;
