@@ -257,18 +257,17 @@ ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene,
   return out;
 }
 
-std::array<double, 4> l1_against_exact_averages(const scheme::RunResult& run, const scheme::Scene& scene) {
+PerField l1_against_exact_averages(const scheme::RunResult& run, const scheme::Scene& scene) {
   const ExactOnMesh ex = exact_on_mesh(exact_reference(scene), scene, run.t);
   const Profile got = profile_of(run);
   if (ex.cells.cells() != got.cells())
     throw std::logic_error("l1_against_exact_averages: the run has " + std::to_string(got.cells()) + " cells, the scene " +
                            std::to_string(ex.cells.cells()));
-  std::array<double, 4> out{};
-  const Field fields[] = {Field::rho, Field::u, Field::p, Field::s_xx};
-  for (std::size_t k = 0; k < 4; ++k) {
+  PerField out;
+  for (const auto& c : kFields) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < got.cells(); ++i) sum += std::abs(got[fields[k]][i] - ex.cells[fields[k]][i]) * got.dx[i];
-    out[k] = sum;
+    for (std::size_t i = 0; i < got.cells(); ++i) sum += std::abs(got[c.value][i] - ex.cells[c.value][i]) * got.dx[i];
+    out[c.value] = sum;
   }
   return out;
 }

@@ -192,6 +192,63 @@ struct SceneStudy {
   StudyResult result;
 };
 
+/// The section "Against the authors' code" of mhllcep-vs-hllce.md: every card's authors table
+/// (scene_card.hpp, AuthorsTable) in its own measure (reference.hpp, l1_against_exact_averages),
+/// for the default, z4, the paper's configuration and HLLCE; the default's worst ratio per card
+/// goes to the headline.
+void authors_section(const ReportSpec& spec, const std::vector<SceneCard>& cards, std::ostream& md,
+                     std::vector<std::string>& headline) {
+  const std::string_view compared[] = {"default", "mhllcep-z4", "paper", "hllce"};
+  std::vector<const SceneCard*> tabled;
+  for (const auto& card : cards)
+    if (card.authors) tabled.push_back(&card);
+  if (tabled.empty()) return;
+  progress("the authors' tables");
+  md << "## Against the authors' code\n\nThe scene cards' tables of the authors' own code's L1 errors"
+        " (`verification/scenes/cards/SCENE.json`, `authors`), against the exact cell averages on matched masses"
+        " (the measure of `harness/reference.hpp`, `l1_against_exact_averages`), and ours divided by theirs:"
+        " below 1 is ahead of the authors (in bold: behind). The project requires the default to be at most 1"
+        " at every N and field on these scenes (the cards' `authors.bounds`, held by"
+        " verification/suites/scheme/exact_comparison_test.cpp).\n\n";
+  for (const SceneCard* card : tabled) {
+    const AuthorsTable& t = *card->authors;
+    const std::string file = (fs::path(spec.scenes_dir) / (card->scene + ".json")).string();
+    // ratio[v][k][f]: variant v at level k, field f of the table
+    std::vector<std::vector<std::vector<double>>> ratio(
+        std::size(compared), std::vector<std::vector<double>>(t.cells.size(), std::vector<double>(t.l1.size())));
+    std::vector<std::function<void()>> runs;
+    for (std::size_t v = 0; v < std::size(compared); ++v)
+      for (std::size_t k = 0; k < t.cells.size(); ++k)
+        runs.emplace_back([&, v, k] {
+          const scheme::Scene sc = io::load_scene(io::RunRequest{file, variant_sets(compared[v], "variant"), t.cells[k]});
+          const PerField e = l1_against_exact_averages(scheme::run(sc), sc);
+          for (std::size_t f = 0; f < t.l1.size(); ++f) ratio[v][k][f] = e[t.l1[f].field] / t.l1[f].values[k];
+        });
+    run_parallel(runs, spec.threads);
+    md << "### " << card->scene << "\n\n" << t.source << ".\n\n| N | field | the authors' L1 |";
+    for (const auto v : compared) md << " " << find_variant(v, "variant").label << " |";
+    md << "\n|---:|---|---:|";
+    for (std::size_t v = 0; v < std::size(compared); ++v) md << "---:|";
+    md << "\n";
+    for (std::size_t k = 0; k < t.cells.size(); ++k)
+      for (std::size_t f = 0; f < t.l1.size(); ++f) {
+        md << "| " << t.cells[k] << " | " << name_of(t.l1[f].field) << " | " << sci(t.l1[f].values[k], 3) << " |";
+        for (std::size_t v = 0; v < std::size(compared); ++v) {
+          const double r = ratio[v][k][f];
+          md << " " << (r > 1.0 ? "**" + fix(r, 3) + "**" : fix(r, 3)) << " |";
+        }
+        md << "\n";
+      }
+    md << "\n";
+    double worst = 0.0;  // the default's largest ratio: the headline
+    for (const auto& level : ratio[0])
+      for (double r : level) worst = std::max(worst, r);
+    headline.push_back(card->scene + " against the authors' code (the card's table, N = " + std::to_string(t.cells.front()) +
+                       " ... " + std::to_string(t.cells.back()) + "): the default's L1 at most " + fix(worst, 3) +
+                       " of theirs in every field (" + (worst <= 1.0 ? "never behind" : "BEHIND") + ").");
+  }
+}
+
 io::OrderedJson study_json(const StudyResult& r, const std::string& label) {
   io::OrderedJson j = to_json(r);
   j["label"] = label;
@@ -716,65 +773,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
         if (s.scene == scene && s.variant == variant) return s.result;
       throw std::logic_error("no study " + scene + " " + variant);
     };
-    // Against the authors' code: every card's authors table (scene_card.hpp, AuthorsTable), in its own
-    // measure (reference.hpp, l1_against_exact_averages), for the default, z4, the paper's
-    // configuration and HLLCE.
-    {
-      const std::string_view compared[] = {"default", "mhllcep-z4", "paper", "hllce"};
-      std::vector<const SceneCard*> tabled;
-      for (const auto& card : report_cards)
-        if (card.authors) tabled.push_back(&card);
-      if (!tabled.empty()) {
-        progress("the authors' tables");
-        md << "## Against the authors' code\n\nThe scene cards' tables of the authors' own code's L1 errors"
-              " (`verification/scenes/cards/SCENE.json`, `authors`), against the exact cell averages on matched masses"
-              " (the measure of `harness/reference.hpp`, `l1_against_exact_averages`), and ours divided by theirs:"
-              " below 1 is ahead of the authors (in bold: behind). The project requires the default to be at most 1"
-              " at every N and field on these scenes (the cards' `authors.bounds`, held by"
-              " verification/suites/scheme/exact_comparison_test.cpp).\n\n";
-        for (const SceneCard* card : tabled) {
-          const AuthorsTable& t = *card->authors;
-          const std::string file = (fs::path(spec.scenes_dir) / (card->scene + ".json")).string();
-          // ratio[v][k][f]: variant v at level k, field f of the table
-          std::vector<std::vector<std::vector<double>>> ratio(
-              std::size(compared), std::vector<std::vector<double>>(t.cells.size(), std::vector<double>(t.l1.size())));
-          std::vector<std::function<void()>> runs;
-          for (std::size_t v = 0; v < std::size(compared); ++v)
-            for (std::size_t k = 0; k < t.cells.size(); ++k)
-              runs.emplace_back([&, v, k] {
-                const scheme::Scene sc = io::load_scene(io::RunRequest{file, variant_sets(compared[v], "variant"), t.cells[k]});
-                const std::array<double, 4> e = l1_against_exact_averages(scheme::run(sc), sc);
-                for (std::size_t f = 0; f < t.l1.size(); ++f) {
-                  const auto i = static_cast<std::size_t>(
-                      std::find(std::begin(kMeasuredFields), std::end(kMeasuredFields), t.l1[f].field) - std::begin(kMeasuredFields));
-                  ratio[v][k][f] = e[i] / t.l1[f].values[k];
-                }
-              });
-          run_parallel(runs, spec.threads);
-          md << "### " << card->scene << "\n\n" << t.source << ".\n\n| N | field | the authors' L1 |";
-          for (const auto v : compared) md << " " << find_variant(v, "variant").label << " |";
-          md << "\n|---:|---|---:|";
-          for (std::size_t v = 0; v < std::size(compared); ++v) md << "---:|";
-          md << "\n";
-          for (std::size_t k = 0; k < t.cells.size(); ++k)
-            for (std::size_t f = 0; f < t.l1.size(); ++f) {
-              md << "| " << t.cells[k] << " | " << name_of(t.l1[f].field) << " | " << sci(t.l1[f].values[k], 3) << " |";
-              for (std::size_t v = 0; v < std::size(compared); ++v) {
-                const double r = ratio[v][k][f];
-                md << " " << (r > 1.0 ? "**" + fix(r, 3) + "**" : fix(r, 3)) << " |";
-              }
-              md << "\n";
-            }
-          md << "\n";
-          double worst = 0.0;  // the default's largest ratio: the headline
-          for (const auto& level : ratio[0])
-            for (double r : level) worst = std::max(worst, r);
-          headline.push_back(card->scene + " against the authors' code (the card's table, N = " + std::to_string(t.cells.front()) +
-                             " ... " + std::to_string(t.cells.back()) + "): the default's L1 at most " + fix(worst, 3) +
-                             " of theirs in every field (" + (worst <= 1.0 ? "never behind" : "BEHIND") + ").");
-        }
-      }
-    }
+    authors_section(spec, report_cards, md, headline);
     // The headline: the piston's L1 errors at N = 400.
     if (card_of.count("piston")) {
       const auto& pm = find("piston", "mhllcep");

@@ -69,6 +69,14 @@ CardReference parse_reference(const io::Json& j, const std::string& path) {
   return ref;
 }
 
+/// A field name that must be one of kMeasuredFields (scene_card.hpp).
+Field measured_field(const std::string& key, const std::string& path) {
+  const Field f = parse_choice<Field>(key, path);
+  if (std::find(std::begin(kMeasuredFields), std::end(kMeasuredFields), f) == std::end(kMeasuredFields))
+    throw InputError(path, "not a measured field; expected " + name_list(kMeasuredFields, [](Field x) { return name_of(x); }));
+  return f;
+}
+
 /// A number (every measured field) or an object {field: number}.
 std::vector<FieldValue> field_values(const io::Json& j, const std::string& path, bool positive) {
   const auto value = [&](const io::Json& v, const std::string& p) {
@@ -87,12 +95,7 @@ std::vector<FieldValue> field_values(const io::Json& j, const std::string& path,
     const std::string key(name_of(f));
     if (const io::Json* v = r.find(key)) out.push_back({f, value(*v, r.path(key))});
   }
-  for (const auto& [key, v] : j.items()) {
-    const Field f = parse_choice<Field>(key, r.path(key));
-    if (std::find(std::begin(kMeasuredFields), std::end(kMeasuredFields), f) == std::end(kMeasuredFields))
-      throw InputError(r.path(key), "not a measured field; expected " +
-                                        name_list(kMeasuredFields, [](Field x) { return name_of(x); }));
-  }
+  for (const auto& [key, v] : j.items()) (void)measured_field(key, r.path(key));
   r.finish();
   return out;
 }
@@ -256,12 +259,7 @@ AuthorsTable parse_authors(const io::Json& j, const std::string& path) {
   const io::Json& l1 = r.at("l1");
   if (!l1.is_object() || l1.empty()) throw InputError(r.path("l1"), "expected an object {field: [L1 per N]}");
   io::ObjectReader fields(l1, r.path("l1"));
-  for (const auto& [key, v] : l1.items()) {
-    const Field f = parse_choice<Field>(key, fields.path(key));
-    if (std::find(std::begin(kMeasuredFields), std::end(kMeasuredFields), f) == std::end(kMeasuredFields))
-      throw InputError(fields.path(key), "not a measured field; expected " +
-                                           name_list(kMeasuredFields, [](Field x) { return name_of(x); }));
-  }
+  for (const auto& [key, v] : l1.items()) (void)measured_field(key, fields.path(key));
   for (Field f : kMeasuredFields) {
     const std::string key(name_of(f));
     if (const io::Json* v = fields.find(key)) t.l1.push_back({f, positive_list(*v, fields.path(key), t.cells.size())});

@@ -108,14 +108,13 @@ TEST_P(AuthorsComparison, WithinTheBoundAtEveryNAndField) {
   for (std::size_t k = 0; k < c.table.cells.size(); ++k) {
     const std::size_t n = c.table.cells[k];
     const scheme::Scene sc = test::load_scene(c.scene, harness::variant_sets(c.bound.variant, "variant"), n);
-    const std::array<double, 4> e = harness::l1_against_exact_averages(scheme::run(sc), sc);
+    const harness::PerField e = harness::l1_against_exact_averages(scheme::run(sc), sc);
     for (const auto& f : c.table.l1) {
-      const auto i = static_cast<std::size_t>(std::find(std::begin(harness::kMeasuredFields), std::end(harness::kMeasuredFields), f.field) -
-                                              std::begin(harness::kMeasuredFields));
+      const std::string field(name_of(f.field));
       const double bound = c.bound.times * f.values[k];
       std::printf("%s %s N = %zu: L1 %s %.4e, the authors' %.4e (ratio %.3f), bound %.4e\n", c.scene.c_str(),
-                  c.bound.variant.c_str(), n, test::kFieldNames[i], e[i], f.values[k], e[i] / f.values[k], bound);
-      EXPECT_LE(e[i], bound) << test::kFieldNames[i] << " at N = " << n;
+                  c.bound.variant.c_str(), n, field.c_str(), e[f.field], f.values[k], e[f.field] / f.values[k], bound);
+      EXPECT_LE(e[f.field], bound) << field << " at N = " << n;
     }
   }
 }

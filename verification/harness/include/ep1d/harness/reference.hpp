@@ -89,12 +89,18 @@ struct ExactOnMesh {
 };
 [[nodiscard]] ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene, double t);
 
-/// L1 errors of a run of `scene` in (rho, u, p, s_xx), in that order, against the exact cell
-/// averages on the run's own masses (exact_on_mesh at the run's t): sum_i |q_i - qbar_i| dx_i, dx_i
-/// the run's widths. Where a discontinuity cuts a cell the cell is compared with its exact average,
+/// One number per field, indexed by Field (as Profile's columns are).
+struct PerField {
+  std::array<double, kFields.size()> value{};
+  [[nodiscard]] double operator[](Field f) const noexcept { return value[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] double& operator[](Field f) noexcept { return value[static_cast<std::size_t>(f)]; }
+};
+
+/// L1 errors of a run of `scene` in every field against the exact cell averages on the run's own
+/// masses (exact_on_mesh at the run's t): sum_i |q_i - qbar_i| dx_i, dx_i the run's widths. Where a discontinuity cuts a cell the cell is compared with its exact average,
 /// not with the exact value at its centre (the L1 of the scene cards' exact_bounds); this is the
 /// measure of the authors' tables (scene_card.hpp, AuthorsTable).
-[[nodiscard]] std::array<double, 4> l1_against_exact_averages(const scheme::RunResult& run, const scheme::Scene& scene);
+[[nodiscard]] PerField l1_against_exact_averages(const scheme::RunResult& run, const scheme::Scene& scene);
 
 /// Projection of a fine profile onto the coarse profile's cells in the mass coordinate (s_xx weighted
 /// by volume, the other fields by mass; rho = mass / volume).
