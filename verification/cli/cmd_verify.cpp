@@ -332,8 +332,7 @@ std::string make_notes() {
       s += "\n ";
       line = " ";
     }
-    s += " " + std::string(c.name);
-    line += " " + std::string(c.name);
+    for (std::string* t : {&s, &line}) t->append(" ").append(c.name);
   }
   return s + "\n(what each asserts, and its bound: the report card; the protocols: README.md, \"Verifying your solver\").\n"
              "scheme: {scene} is a scene file with materials inline and each layer's cells set for N; {out} must\n"

@@ -287,7 +287,7 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
       config("the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", "paper", false),
       config("HLLCE (z-hybrid weights)", "hllce", false),
       config("MHLLCEP, z4 weights", "mhllcep-z4", false),
-      config("MHLLCEP, z-squared weights (the default before z-hybrid)", "mhllcep-z-squared", false),
+      config("MHLLCEP, z-squared weights (z-hybrid's shock-side factors alone)", "mhllcep-z-squared", false),
   };
   const fs::path dir = fs::path(spec.scenes_dir).parent_path() / "families";
   std::vector<fs::path> files;
@@ -511,8 +511,7 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
   std::vector<SceneCard> report_cards;
   for (auto& c : load_scene_cards(spec.scenes_dir))
     if (c.report) report_cards.push_back(std::move(c));
-  std::stable_sort(report_cards.begin(), report_cards.end(),
-                   [](const SceneCard& a, const SceneCard& b) { return a.report->rank < b.report->rank; });
+  std::ranges::stable_sort(report_cards, {}, [](const SceneCard& c) { return c.report.value().rank; });
   std::vector<SceneStudy> studies;
   std::vector<StudySpec> specs;
   std::vector<std::string> profile_scenes;  // 3. profiles at N = 400 for both solvers (WENO3), every scene
