@@ -119,7 +119,13 @@ int check(const Args& args, const harness::FamilySpec& spec, std::vector<harness
       if (c.study) md << "\n### " << c.member << "\n\n" << harness::plateau_markdown(c.study->plateaus, c.study->cells);
   std::size_t failed = 0;
   for (const auto& c : checks) failed += !c.passed();
-  md << "\n" << members.size() - failed << " passed, " << failed << " failed\n";
+  std::size_t clean = 0, clean_as_strain = 0;
+  for (const auto& c : checks) {
+    clean += c.study && c.misses.empty();
+    clean_as_strain += c.clean_with_s_as_strain(tier.criteria);
+  }
+  md << "\n" << members.size() - failed << " passed, " << failed << " failed; " << clean << " meet every criterion, "
+     << clean_as_strain << " with s_xx read as the strain of its error (harness/plateau.hpp; not a criterion)\n";
   // The whole tier with the default scheme on its own ladder: every recorded shortfall must still be
   // needed (one that concerns no miss would excuse a regression back to its bound).
   const bool whole_tier = prefixes.empty() && !args.value("sample") && !args.value("cells") && sets.empty();

@@ -549,6 +549,14 @@ bool MemberCheck::passed() const noexcept {
   return study.has_value() && std::all_of(misses.begin(), misses.end(), [](const CriterionMiss& m) { return m.known; });
 }
 
+bool MemberCheck::clean_with_s_as_strain(const FamilyCriteria& criteria) const noexcept {
+  return study.has_value() && std::all_of(misses.begin(), misses.end(), [&](const CriterionMiss& m) {
+           if (m.criterion == "plateau" || m.criterion == "yield") return m.as_strain <= criteria.plateau_max;
+           if (m.criterion == "falling") return m.as_strain <= kFallingFloor * criteria.plateau_max;
+           return false;
+         });
+}
+
 MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const FamilyTier& tier,
                          const std::vector<std::string>& sets, const std::vector<std::size_t>& cells, unsigned threads) {
   MemberCheck out;
@@ -570,8 +578,9 @@ MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const Fa
   const bool default_scheme = sets.empty() && own_ladder;
   const FamilyCriteria& crit = tier.criteria;
   const auto miss = [&](std::string criterion, std::string where, double value, double bound,
-                        std::optional<std::size_t> region = std::nullopt) {
-    CriterionMiss x{std::move(criterion), std::move(where), region, value, bound, false};
+                        std::optional<std::size_t> region = std::nullopt, std::optional<Field> field = std::nullopt,
+                        std::optional<double> as_strain = std::nullopt) {
+    CriterionMiss x{std::move(criterion), std::move(where), region, value, bound, false, field, as_strain.value_or(value)};
     x.known = default_scheme && std::any_of(spec.shortfalls.begin(), spec.shortfalls.end(),
                                             [&](const Shortfall& s) { return excuses(s, tier.name, m.name, x); });
     out.misses.push_back(std::move(x));
@@ -587,15 +596,19 @@ MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const Fa
       continue;
     }
     out.worst_plateau = std::max(out.worst_plateau, fine.worst());
-    if (fine.worst() > crit.plateau_max) miss("plateau", where, fine.worst(), crit.plateau_max, region);
+    const double as_strain = fine.worst_as_strain(p.region.yield_strain);
+    if (fine.worst() > crit.plateau_max)
+      miss("plateau", where, fine.worst(), crit.plateau_max, region, fine.worst_field(), as_strain);
     // "Falling with N" is asked of a plateau whose error is still within a decade of the criterion;
     // below a tenth of it the figures sit at the scheme's floor for that state (1e-8 to 1e-5:
     // post-shock noise, the WENO noise floor) and wobble between levels without meaning.
-    else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling()) miss("falling", where, fine.worst(), 0.0, region);
+    else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling())
+      miss("falling", where, fine.worst(), 0.0, region, fine.worst_field(), as_strain);
     if (fine.yield_deficit) {
       out.worst_yield_deficit = std::max(out.worst_yield_deficit, *fine.yield_deficit);
       if (*fine.yield_deficit > crit.yield_deficit_max)
-        miss("yield", where, *fine.yield_deficit, crit.yield_deficit_max, region);
+        miss("yield", where, *fine.yield_deficit, crit.yield_deficit_max, region, std::nullopt,
+             *fine.yield_deficit * p.region.yield_strain);
     }
   }
   // Fitted L1 orders of u, sigma and s_xx (s_xx only where it carries an error above round-off).
@@ -630,9 +643,11 @@ io::OrderedJson to_json(const MemberCheck& c) {
   for (const auto& m : c.misses) {
     io::OrderedJson x = {{"criterion", m.criterion}, {"where", m.where}};
     if (m.region) x["region"] = *m.region;
+    if (m.field) x["field"] = name_of(*m.field);
     x["value"] = m.value;
     x["bound"] = m.bound;
     x["known"] = m.known;
+    if (m.criterion == "plateau" || m.criterion == "falling" || m.criterion == "yield") x["as_strain"] = m.as_strain;
     misses.push_back(std::move(x));
   }
   j["misses"] = misses;
@@ -708,7 +723,8 @@ std::string family_markdown(const std::vector<MemberCheck>& checks) {
     if (c.misses.empty()) md << "pass";
     for (std::size_t k = 0; k < c.misses.size(); ++k) {
       const auto& m = c.misses[k];
-      md << (k ? "; " : "") << (m.known ? "" : "**") << m.criterion << " " << m.where << " " << sci(m.value)
+      md << (k ? "; " : "") << (m.known ? "" : "**") << m.criterion << " " << m.where
+         << (m.field ? " " + std::string(name_of(*m.field)) : std::string()) << " " << sci(m.value)
          << (m.known ? " (known)" : "**");
     }
     md << " |\n";

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace ep1d::harness {
 namespace {
@@ -24,6 +26,15 @@ std::string sci(double v) {
 }  // namespace
 
 double PlateauError::worst() const noexcept { return std::max({u, sigma, rho, s_xx}); }
+
+Field PlateauError::worst_field() const noexcept {
+  const std::pair<double, Field> by[] = {{u, Field::u}, {sigma, Field::sigma}, {rho, Field::rho}, {s_xx, Field::s_xx}};
+  return std::max_element(std::begin(by), std::end(by), [](const auto& a, const auto& b) { return a.first < b.first; })->second;
+}
+
+double PlateauError::worst_as_strain(double yield_strain) const noexcept {
+  return yield_strain > 0.0 ? std::max({u, sigma, rho, s_xx * yield_strain}) : worst();
+}
 
 std::vector<PlateauRegion> plateau_regions(const ExactReference& ref) {
   const exact::ExactSolution& sol = ref.solution;
@@ -46,6 +57,7 @@ std::vector<PlateauRegion> plateau_regions(const ExactReference& ref) {
     r.state = sol.sample(xi);
     r.side = side;
     r.s_yield = m.strength && std::isfinite(m.Y0) && m.Y0 > 0.0 ? 2.0 * m.Y0 / 3.0 : 0.0;
+    r.yield_strain = r.s_yield > 0.0 && m.mu > 0.0 ? m.Y0 / (2.0 * m.mu) : 0.0;
     r.plastic = r.s_yield > 0.0 && std::abs(r.state.s) >= r.s_yield * (1.0 - kOnYield);
     out.push_back(r);
   };
@@ -135,6 +147,7 @@ io::OrderedJson to_json(const PlateauStudy& p) {
   j["side"] = exact::side_name(r.side);
   j["state"] = {{"rho", r.state.rho}, {"u", r.state.u}, {"p", r.state.p}, {"s_xx", r.state.s}, {"sigma", r.state.sigma()}};
   j["plastic"] = r.plastic;
+  if (r.yield_strain > 0.0) j["yield_strain"] = r.yield_strain;
   io::OrderedJson levels = io::OrderedJson::array();
   for (const auto& l : p.levels) {
     if (l.cells == 0) {

@@ -330,13 +330,15 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
        << fam.description << "\n\nCriteria at the finest N: plateau errors ≤ " << sci(full.criteria.plateau_max)
        << " and falling with N, yield deficit ≤ " << sci(full.criteria.yield_deficit_max) << ", L1 orders u ≥ "
        << fix(full.criteria.order_u) << ", σ ≥ " << fix(full.criteria.order_sigma) << ", s_xx ≥ " << fix(full.criteria.order_s_xx)
-       << ".\n\n| configuration | ladder | members meeting every criterion | passing with the recorded shortfalls |"
-          " plateau ≤ criterion | yield ≤ criterion | orders met |\n|---|---|---:|---:|---:|---:|---:|\n";
+       << ".\n\n| configuration | ladder | members meeting every criterion | … with s_xx read as strain |"
+          " passing with the recorded shortfalls | plateau ≤ criterion | yield ≤ criterion | orders met |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t c = 0; c < cfgs.size(); ++c) {
-      std::size_t meet = 0, pass = 0, plateau = 0, yield = 0, orders = 0;
+      std::size_t meet = 0, as_strain = 0, pass = 0, plateau = 0, yield = 0, orders = 0;
       for (const auto& x : checks[c]) {
         if (!x.study) continue;
         meet += x.misses.empty();
+        as_strain += x.clean_with_s_as_strain(full.criteria);
         pass += x.passed();
         plateau += x.worst_plateau <= full.criteria.plateau_max;
         yield += x.worst_yield_deficit <= full.criteria.yield_deficit_max;
@@ -345,10 +347,15 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
       }
       const auto& ladder = cfgs[c].full ? full.cells : short_ladder;
       md << "| " << cfgs[c].label << " | " << ladder.front() << "–" << ladder.back() << " | " << meet << " / " << members.size()
-         << " | " << (cfgs[c].sets.empty() ? std::to_string(pass) + " / " + std::to_string(members.size()) : std::string("—"))
+         << " | " << as_strain << " / " << members.size() << " | " << (cfgs[c].sets.empty() ? std::to_string(pass) + " / " + std::to_string(members.size()) : std::string("—"))
          << " | " << plateau << " | " << yield << " | " << orders << " |\n";
     }
-    md << "\nThe shortfalls (the family file's `shortfalls`: measured, with their reasons) are the default scheme's; the"
+    md << "\n*With s_xx read as strain* is a measurement, not a criterion: along a particle path s changes by"
+          " −(4/3)μ d ln ρ (paper (3.26)), so an s_xx error of k·(2Y0/3) is the deviator of a density change of"
+          " k·Y0/(2μ) relative (Y0/(2μ) ~ 1e-3 for these metals). Read that way, each plateau and yield miss is held to"
+          " the plateau bound (the bound on ρ, itself a strain) and the orders are unchanged; the column counts the"
+          " members that would then meet every criterion (harness/plateau.hpp, \"The same s_xx error as a strain\").\n"
+          "\nThe shortfalls (the family file's `shortfalls`: measured, with their reasons) are the default scheme's; the"
           " other configurations are held to the criteria alone. Only the default's figures are at the finest N; the"
           " others stop one level short, where plateau errors are larger, so their counts against the finest-N criteria"
           " are lower bounds of what they would reach.\n\n";

@@ -149,17 +149,31 @@ TEST(Families, TheFamilyFileIsStrictData) {
   }, "shortfalls[0].tier");
 }
 
+// A miss as check_member records one (no field, as_strain = value).
+CriterionMiss miss(std::string criterion, std::string where, std::optional<std::size_t> region, double value, double bound,
+                   bool known = false) {
+  CriterionMiss m;
+  m.criterion = std::move(criterion);
+  m.where = std::move(where);
+  m.region = region;
+  m.value = value;
+  m.bound = bound;
+  m.known = known;
+  m.as_strain = value;
+  return m;
+}
+
 // A shortfall excuses one miss: its tier, its member (or class), its criterion and, for a plateau,
 // falling or yield miss, its region, within its bound. A member's regions fail for different
 // reasons; a bound set by its worst region must not excuse a regression in another.
 TEST(Families, AShortfallExcusesOnlyItsTierMemberCriterionRegionAndBound) {
   const Shortfall s{"full", "separation/lead-beryllium/0", "plateau", 2, 1e-3, 6e-4, "r"};
-  const CriterionMiss at{"plateau", "region 2", 2, 9e-4, 1e-4, false};
+  const CriterionMiss at = miss("plateau", "region 2", 2, 9e-4, 1e-4);
   EXPECT_TRUE(excuses(s, "full", "separation/lead-beryllium/0", at));
-  EXPECT_TRUE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 2", 2, 1e-3, 1e-4, false}));  // at the bound
-  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 2", 2, 1.1e-3, 1e-4, false}));
-  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"plateau", "region 1", 1, 9e-4, 1e-4, false}));
-  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", {"yield", "region 2", 2, 9e-4, 1e-3, false}));
+  EXPECT_TRUE(excuses(s, "full", "separation/lead-beryllium/0", miss("plateau", "region 2", 2, 1e-3, 1e-4)));  // at the bound
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", miss("plateau", "region 2", 2, 1.1e-3, 1e-4)));
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", miss("plateau", "region 1", 1, 9e-4, 1e-4)));
+  EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/0", miss("yield", "region 2", 2, 9e-4, 1e-3)));
   EXPECT_FALSE(excuses(s, "deep", "separation/lead-beryllium/0", at));
   EXPECT_FALSE(excuses(s, "full", "separation/lead-beryllium/1", at));
   Shortfall cls = s;
@@ -167,11 +181,40 @@ TEST(Families, AShortfallExcusesOnlyItsTierMemberCriterionRegionAndBound) {
   EXPECT_TRUE(excuses(cls, "full", "separation/lead-beryllium/1", at));
   EXPECT_FALSE(excuses(cls, "full", "impact/lead-beryllium/300", at));
   const Shortfall order{"full", "impact/tungsten-copper/elastic", "order_sigma", std::nullopt, 0.75, 0.8, "r"};
-  EXPECT_TRUE(excuses(order, "full", "impact/tungsten-copper/elastic", {"order_sigma", "sigma", std::nullopt, 0.76, 0.8, false}));
-  EXPECT_FALSE(excuses(order, "full", "impact/tungsten-copper/elastic", {"order_sigma", "sigma", std::nullopt, 0.74, 0.8, false}));
+  EXPECT_TRUE(excuses(order, "full", "impact/tungsten-copper/elastic", miss("order_sigma", "sigma", std::nullopt, 0.76, 0.8)));
+  EXPECT_FALSE(excuses(order, "full", "impact/tungsten-copper/elastic", miss("order_sigma", "sigma", std::nullopt, 0.74, 0.8)));
   const Shortfall falling{"fast", "metal-fluid/water-copper/1", "falling", 3, 0.0, 4.6e-4, "r"};
-  EXPECT_TRUE(excuses(falling, "fast", "metal-fluid/water-copper/1", {"falling", "region 3", 3, 4.6e-4, 0.0, false}));
-  EXPECT_FALSE(excuses(falling, "fast", "metal-fluid/water-copper/1", {"falling", "region 2", 2, 4.6e-4, 0.0, false}));
+  EXPECT_TRUE(excuses(falling, "fast", "metal-fluid/water-copper/1", miss("falling", "region 3", 3, 4.6e-4, 0.0)));
+  EXPECT_FALSE(excuses(falling, "fast", "metal-fluid/water-copper/1", miss("falling", "region 2", 2, 4.6e-4, 0.0)));
+}
+
+// With s_xx read as strain a plateau or yield miss counts when its as_strain exceeds the plateau
+// bound, a falling miss when its as_strain is above the floor under which falling is not asked (a
+// tenth of the bound); an order miss always counts, and a member that did not run is never clean.
+TEST(Families, ReadingSxxAsStrainExcusesOnlyMissesWhoseStrainIsWithinThePlateauBound) {
+  const FamilyCriteria crit;  // plateau_max 1e-4
+  MemberCheck c;
+  EXPECT_FALSE(c.clean_with_s_as_strain(crit));  // no study
+  c.study = StudyResult{};
+  EXPECT_TRUE(c.clean_with_s_as_strain(crit));
+  const auto with_strain = [](CriterionMiss m, double as_strain) {
+    m.as_strain = as_strain;
+    return m;
+  };
+  // Beryllium behind a 1000 m/s shock: a yield deficit of 2.9e-3 is a strain of 2.9e-3 / 915.
+  c.misses = {with_strain(miss("yield", "region 2", 2, 2.9e-3, 1e-3), 2.9e-3 / 915.0),
+              with_strain(miss("plateau", "region 2", 2, 2.9e-3, 1e-4), 1e-4)};  // at the bound
+  EXPECT_TRUE(c.clean_with_s_as_strain(crit));
+  c.misses.push_back(with_strain(miss("plateau", "region 3", 3, 2e-4, 1e-4), 2e-4));  // u: the same as strain
+  EXPECT_FALSE(c.clean_with_s_as_strain(crit));
+  c.misses.pop_back();
+  c.misses.push_back(with_strain(miss("falling", "region 1", 1, 5e-5, 0.0), 9e-6));
+  EXPECT_TRUE(c.clean_with_s_as_strain(crit));
+  c.misses.back().as_strain = 1.1e-5;
+  EXPECT_FALSE(c.clean_with_s_as_strain(crit));
+  c.misses.pop_back();
+  c.misses.push_back(miss("order_s_xx", "s_xx", std::nullopt, 0.37, 0.5));
+  EXPECT_FALSE(c.clean_with_s_as_strain(crit));
 }
 
 // A shortfall that concerns no miss of a whole tier's run is stale (its member got better), whether
@@ -187,10 +230,10 @@ TEST(Families, AShortfallThatConcernsNoMissIsStale) {
                     {"full", "impact/*", "order_s_xx", std::nullopt, 0.3, 0.35, "e"}};
   MemberCheck c;
   c.member = lb;
-  c.misses = {{"plateau", "region 2", 2, 5e-3, 1e-4, false}, {"yield", "region 1", 1, 2e-3, 1e-3, true}};
+  c.misses = {miss("plateau", "region 2", 2, 5e-3, 1e-4), miss("yield", "region 1", 1, 2e-3, 1e-3, true)};
   MemberCheck i;
   i.member = "impact/tantalum-beryllium/overdriven";
-  i.misses = {{"order_s_xx", "s_xx", std::nullopt, 0.34, 0.5, true}};
+  i.misses = {miss("order_s_xx", "s_xx", std::nullopt, 0.34, 0.5, true)};
   const auto stale = stale_shortfalls(fam, fam.tier("full"), {c, i});
   ASSERT_EQ(stale.size(), 1u);
   EXPECT_EQ(stale[0].reason, "b");  // region 1's plateau: no miss there now

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "ep1d/harness/plateau.hpp"
 #include "ep1d/io/scene_json.hpp"
@@ -94,6 +95,32 @@ TEST(Plateau, TheExactSolutionHasZeroErrorAndAPlantedDeviationIsMeasuredInItsReg
     EXPECT_NEAR(e.u, 1e-3, 1e-12);
     ASSERT_TRUE(e.yield_deficit.has_value());
     EXPECT_NEAR(*e.yield_deficit, 0.01, 1e-12);
+    EXPECT_EQ(e.worst_field(), Field::s_xx);
+    // As strain the s_xx error is 0.01 Y0 / (2 mu) ~ 1e-5 for copper, below the velocity's 1e-3.
+    EXPECT_LT(0.01 * star.yield_strain, 1e-4);
+    EXPECT_NEAR(e.worst_as_strain(star.yield_strain), 1e-3, 1e-12);
+    EXPECT_EQ(e.worst_as_strain(0.0), e.worst());  // a material that cannot yield: s_xx as it is
+  }
+  run[Field::u][ic] -= 1e-3 * scales.u;  // the s_xx error alone: as strain, it is 0.01 Y0 / (2 mu)
+  const PlateauError e = measure_plateau(star, scales, f.ref, run, f.scene.t_end);
+  EXPECT_NEAR(e.worst_as_strain(star.yield_strain), 0.01 * star.yield_strain, 1e-12 * star.yield_strain);
+}
+
+TEST(Plateau, TheYieldStrainIsTheStrainOfTheElasticPrecursor) {
+  // Along the elastic precursor s = s_K - (4/3) mu ln(rho / rho_K) (3.26), from s = 0 ahead of it to
+  // -2 Y0 / 3 behind: ln(rho_1 / rho_0) = Y0 / (2 mu), the regions' yield_strain, on each side. The
+  // states are the exact solver's, to its root tolerance (~1e-15 relative); the logarithm of their
+  // ratio (~1e-3) is then good to ~1e-12 of itself.
+  const Fixture f = impact("impact-plastic.json", 400);
+  const auto r = plateau_regions(f.ref);
+  ASSERT_EQ(r.size(), 6u);
+  for (const auto& [ahead, behind] : {std::pair<std::size_t, std::size_t>{0, 1}, {5, 4}}) {
+    ASSERT_EQ(r[ahead].state.s, 0.0);
+    ASSERT_TRUE(r[behind].plastic);
+    EXPECT_GT(r[behind].yield_strain, 1e-4);  // copper and aluminium: 1e-3 and 1.1e-3
+    EXPECT_EQ(r[ahead].yield_strain, r[behind].yield_strain);
+    EXPECT_NEAR(std::log(r[behind].state.rho / r[ahead].state.rho), r[behind].yield_strain, 1e-9 * r[behind].yield_strain)
+        << "regions " << ahead << " and " << behind;
   }
 }
 

@@ -137,6 +137,10 @@ struct CriterionMiss {
   std::optional<std::size_t> region;  ///< the plateau's region (plateau, falling and yield misses)
   double value = 0.0, bound = 0.0;
   bool known = false;    ///< within a recorded shortfall's bound
+  std::optional<Field> field;  ///< a plateau or falling miss: the field of its worst error
+  /// The value with s_xx read as the strain of its error (plateau.hpp, PlateauError::worst_as_strain;
+  /// a yield deficit times the region's yield_strain); the value itself for the other criteria.
+  double as_strain = 0.0;
 };
 
 /// Whether shortfall `s` excuses `miss` in member `member` of tier `tier`: the same tier, member (or
@@ -153,6 +157,11 @@ struct MemberCheck {
   double worst_yield_deficit = 0.0;  ///< at the finest N (0 if no plastic region)
   double order_u = 0.0, order_sigma = 0.0, order_s_xx = 0.0;
   [[nodiscard]] bool passed() const noexcept;  ///< ran, and every miss is a known shortfall
+  /// Ran, and would meet every criterion if s_xx were read as strain: each plateau and yield miss
+  /// has as_strain <= criteria.plateau_max (the bound on rho, itself a strain), each falling miss
+  /// as_strain below the floor under which falling is not asked; the orders as they are. A
+  /// measurement for the report, not a criterion (plateau.hpp, "The same s_xx error as a strain").
+  [[nodiscard]] bool clean_with_s_as_strain(const FamilyCriteria& criteria) const noexcept;
 };
 
 /// The shortfalls of `tier` that concern none of `checks`' misses (no miss of their member, criterion

@@ -23,6 +23,13 @@
 //   s_xx   |s - s_ex| / (2 Y0 / 3) of the region's material when it can yield, else / S
 //   yield  behind a plastic wave (|s_ex| = 2 Y0 / 3, paper (2.9)): max (1 - |s| / (2 Y0 / 3)), the
 //          unloading inside the yield surface; absent elsewhere.
+//
+// The same s_xx error as a strain. Along a particle path s changes by -(4/3) mu d ln rho (3.26), so
+// an s_xx error (or yield deficit) of k in units of 2 Y0 / 3 is the deviator of a density change of
+// k * Y0 / (2 mu) relative, the region's yield_strain. Metals have Y0 / (2 mu) ~ 1e-3, so an s_xx
+// error a thousand times the rho error is what a density change at the rho error's size leaves
+// behind; PlateauError::worst_as_strain reads s_xx that way, for comparison with the other fields
+// (a measurement, not a criterion: the families' criteria read s_xx in stress).
 #pragma once
 
 #include <cstddef>
@@ -47,6 +54,7 @@ struct PlateauRegion {
   ThermoState state;                ///< the exact state
   exact::Side side = exact::Side::left;  ///< which side of the contact (or boundary)
   double s_yield = 0.0;             ///< 2 Y0 / 3 of its material (0 if it cannot yield)
+  double yield_strain = 0.0;        ///< Y0 / (2 mu): the strain of s_yield (3.26); 0 if it cannot yield
   bool plastic = false;             ///< |s| = 2 Y0 / 3: behind a plastic wave
 };
 
@@ -60,8 +68,12 @@ struct PlateauError {
   std::size_t cells = 0;  ///< cells in the window (0: not measured at this resolution)
   double u = 0.0, sigma = 0.0, rho = 0.0, s_xx = 0.0;
   std::optional<double> yield_deficit;  ///< plastic regions only
-  /// The largest of the four relative errors.
+  /// The largest of the four relative errors, and which field it is.
   [[nodiscard]] double worst() const noexcept;
+  [[nodiscard]] Field worst_field() const noexcept;
+  /// worst() with s_xx read as the strain of its error (s_xx * yield_strain, see the file comment)
+  /// when the region's material can yield (yield_strain > 0), else worst().
+  [[nodiscard]] double worst_as_strain(double yield_strain) const noexcept;
 };
 
 /// Every constant state of the exact solution, in x order, with the scales of its errors.
