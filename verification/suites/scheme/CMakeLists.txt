@@ -1,8 +1,8 @@
 # The Lagrangian scheme and the paper's scenes.
 ep1d_add_gtest(ep1d_scheme_tests
-  SOURCES reconstruction_test.cpp faces_test.cpp lagrangian_test.cpp conservation_test.cpp symmetry_test.cpp
+  SOURCES reconstruction_test.cpp faces_test.cpp boundaries_test.cpp stage_test.cpp lagrangian_test.cpp conservation_test.cpp symmetry_test.cpp
   LABELS scheme)
-target_include_directories(ep1d_scheme_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/scheme)  # faces_test: white-box
+target_include_directories(ep1d_scheme_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/scheme)  # faces_test, boundaries_test, stage_test: white-box
 # Scene files, and the scheme against the exact solver: the N = 400 bounds, the free-surface
 # release and the star states on both sides of every material interface (fast); the N = 100 ... 800
 # convergence studies (slow).

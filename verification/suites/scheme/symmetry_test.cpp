@@ -184,6 +184,54 @@ TEST_P(Solvers, ImpactPlasticMirrorIsTheMirrorAndGalileanImageWithZ4Weights) {
   EXPECT_LE(worst, 1e-9);
 }
 
+TEST_P(Solvers, ARightFreeSurfaceIsTheMirrorOfALeftOne) {
+  // A copper slab at rest, p = 1 GPa, s = -60 MPa (on the compression yield surface), released at a
+  // free surface on the left (the exact release of FreeSurface.ReproducesTheExactRelease), and the
+  // same slab mirrored: free on the right. x -> L - x, u -> -u maps one run onto the other, and the
+  // right surface's node (sigma* = 0, u* from the one-sided problem mirrored: boundaries.hpp) must be
+  // the left one's image. Every field to the round-off of its range (p and s to that of the stress
+  // scale max |sigma|) magnified by the yield surface: the release fan's cells sit on it, and one
+  // within rounding of it is returned or not. Measured worst over the fields at N = 200: 1.6e-9
+  // (MHLLCEP, sigma) and 7.8e-10 (HLLCE, sigma); rho and x 1e-11 and 1e-14. Bound 1e-8. An
+  // unmirrored right surface moves the wrong way: the release then differs by O(1).
+  const std::string solver = GetParam();
+  const auto scene = [&](const char* left, const char* right) {
+    io::Json doc = io::Json::parse(R"({
+      "name": "free-release",
+      "materials": {"copper": "copper"},
+      "layers": [{"material": "copper", "x": [0, 0.01], "cells": 200,
+                  "initial": {"rho": 8960, "u": 0, "p": 1e9, "s_xx": -6e7}}],
+      "t_end": 1e-6})");
+    doc["boundaries"] = {{"left", {{"type", left}}}, {"right", {{"type", right}}}};
+    Scene sc = io::parse_scene(doc);
+    sc.options.riemann = parse_choice<RiemannSolverKind>(solver, "solver");
+    return sc;
+  };
+  const RunResult a = run(scene("free", "wall"));
+  const RunResult b = run(scene("wall", "free"));
+  ASSERT_EQ(a.steps, b.steps);
+  ASSERT_LT(a.node_u[0], -10.0);  // the left surface moves left, at ~ -28 m/s
+  const double stress = std::max(max_abs(a.cells.sigma), max_abs(b.cells.sigma));
+  const auto defect = [&](const char* field, const std::vector<double>& qa, const std::vector<double>& qb, double sign,
+                          double offset, double scale) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < qa.size(); ++i)
+      worst = std::max(worst, std::abs(qb[qa.size() - 1 - i] - (offset + sign * qa[i])) / scale);
+    std::printf("free surface mirror %s, %s: worst difference %.3g\n", solver.c_str(), field, worst);
+    return worst;
+  };
+  const auto range = [&](const std::vector<double>& qa, const std::vector<double>& qb) {
+    return std::max(max_abs(qa), max_abs(qb));
+  };
+  EXPECT_LE(defect("rho", a.cells.rho, b.cells.rho, 1.0, 0.0, range(a.cells.rho, b.cells.rho)), 1e-8);
+  EXPECT_LE(defect("u", a.cells.u, b.cells.u, -1.0, 0.0, range(a.cells.u, b.cells.u)), 1e-8);
+  EXPECT_LE(defect("x", a.cells.x, b.cells.x, -1.0, 0.01, range(a.cells.x, b.cells.x)), 1e-8);
+  EXPECT_LE(defect("node u*", a.node_u, b.node_u, -1.0, 0.0, range(a.node_u, b.node_u)), 1e-8);
+  EXPECT_LE(defect("sigma", a.cells.sigma, b.cells.sigma, 1.0, 0.0, stress), 1e-8);
+  EXPECT_LE(defect("p", a.cells.p, b.cells.p, 1.0, 0.0, stress), 1e-8);
+  EXPECT_LE(defect("s_xx", a.cells.s, b.cells.s, 1.0, 0.0, stress), 1e-8);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scheme, Solvers, ::testing::Values("mhllcep", "hllce"));
 
 }  // namespace
