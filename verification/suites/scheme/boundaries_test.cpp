@@ -25,22 +25,21 @@ const State kAluminium{2830.0, -3.0, 0.9e9, -1.2e8};
 TEST(InterfaceGhost, ASolidTakesSigmaAndUFromTheOtherMaterialAndRhoAndPFromItsOwnCell) {
   // (4.17)-(4.18): u' = u_other, sigma' = sigma_other, rho' = rho_own, p' = p_own, so
   // s' = sigma_other + p_own. sigma' = -p' + s' to the rounding of one addition (1 ulp of |p|).
-  with_medium(builtin_material("copper"), [&](const auto& m) {
-    const State g = interface_ghost(m, kCopper, kAluminium);
-    EXPECT_EQ(g.rho, kCopper.rho);
-    EXPECT_EQ(g.p, kCopper.p);
-    EXPECT_EQ(g.u, kAluminium.u);
-    EXPECT_NEAR(g.sigma(), kAluminium.sigma(), 4e-16 * kCopper.p);
-    EXPECT_NEAR(g.s, kAluminium.sigma() + kCopper.p, 4e-16 * kCopper.p);
-    EXPECT_NE(g.s, kAluminium.s);  // not the other material's deviator: its p differs
-  });
-  with_medium(builtin_material("aluminium"), [&](const auto& m) {
-    const State g = interface_ghost(m, kAluminium, kCopper);
-    EXPECT_EQ(g.rho, kAluminium.rho);
-    EXPECT_EQ(g.p, kAluminium.p);
-    EXPECT_EQ(g.u, kCopper.u);
-    EXPECT_NEAR(g.sigma(), kCopper.sigma(), 4e-16 * kAluminium.p);
-  });
+  struct Orientation {
+    const char* own_material;
+    State own, other;
+  };
+  for (const Orientation& o : {Orientation{"copper", kCopper, kAluminium}, Orientation{"aluminium", kAluminium, kCopper}}) {
+    with_medium(builtin_material(o.own_material), [&](const auto& m) {
+      const State g = interface_ghost(m, o.own, o.other);
+      EXPECT_EQ(g.rho, o.own.rho) << o.own_material;
+      EXPECT_EQ(g.p, o.own.p) << o.own_material;
+      EXPECT_EQ(g.u, o.other.u) << o.own_material;
+      EXPECT_NEAR(g.sigma(), o.other.sigma(), 4e-16 * o.own.p) << o.own_material;
+      EXPECT_NEAR(g.s, o.other.sigma() + o.own.p, 4e-16 * o.own.p) << o.own_material;
+      EXPECT_NE(g.s, o.other.s) << o.own_material;  // not the other material's deviator: its p differs
+    });
+  }
 }
 
 TEST(InterfaceGhost, AFluidCarriesNoDeviatorSoItsPressureIsMinusTheOtherSigma) {
