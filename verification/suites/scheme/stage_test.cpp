@@ -3,9 +3,9 @@
 // volume average"), d s_i / dt = ((4/3) mu du* + int_i (s - s_i) u_x dx) / dx_i.
 //
 // Why white-box. The term is O(h^2) and quadratic in the amplitude, so on the suite's fast scenes
-// it moves s_xx by far less than their bounds, whatever its sign: only the slow tier's smooth
-// orders (verification/suites/harness/table51_test.cpp, s_xx third order) see it. Here the
-// integral itself is computed by quadrature and compared with covariance_rate.
+// it moves s_xx by far less than their bounds, whatever its sign; its order is for the slow tier's
+// smooth-order studies to show (verification/suites/harness/table51_test.cpp, s_xx third order).
+// Here the integral itself is computed by quadrature and compared with covariance_rate.
 #include <gtest/gtest.h>
 
 #include <cmath>
