@@ -752,8 +752,9 @@ class SideCurve {
   /// Y_t: the state at the end of the elastic fan (computed once, on first use).
   [[nodiscard]] const ThermoState& tension_yield_state() const {
     if (!yt_) {
-      yt_ = fan_state(fan_k_, rho_t_);
-      yt_->s = m_.s_yield();
+      ThermoState w = fan_state(fan_k_, rho_t_);
+      w.s = m_.s_yield();
+      yt_.emplace(w);
     }
     return *yt_;
   }
