@@ -1,6 +1,6 @@
 // Properties of the scheme that hold to round-off: a split single material is the interface-free
 // run; a stationary contact stays at rest; impact-plastic and impact-plastic-mirror are mirror +
-// Galilean images of each other.
+// Galilean images of each other; a Riemann problem at 2N cells to t / 2 is the one at N cells to t.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -230,6 +230,73 @@ TEST_P(Solvers, ARightFreeSurfaceIsTheMirrorOfALeftOne) {
   EXPECT_LE(defect("sigma", a.cells.sigma, b.cells.sigma, 1.0, 0.0, stress), 1e-8);
   EXPECT_LE(defect("p", a.cells.p, b.cells.p, 1.0, 0.0, stress), 1e-8);
   EXPECT_LE(defect("s_xx", a.cells.s, b.cells.s, 1.0, 0.0, stress), 1e-8);
+}
+
+/// The worst difference, relative to each field's range, between `scene` at n cells at t = t_end / 2
+/// and at 2n cells at t / 2, cell i of the first matched to cell i + n_0 of the second (n_0: the
+/// first layer's cells at n), lengths from the first layer's end doubled. Half of t_end: at t_end the
+/// smeared tails of the precursors reach the coarse run's ends at 1e-8 (liu weights, N = 100) and
+/// 3e-5 (first order, wilkins-early at N = 400: its flyer is 40 cells) of the ranges.
+double self_similarity_defect(const std::string& scene, const std::vector<std::string>& sets, std::size_t n) {
+  Scene coarse = test::load_scene(scene, sets, n);
+  coarse.t_end *= 0.5;
+  Scene fine = test::load_scene(scene, sets, 2 * n);
+  fine.t_end = 0.5 * coarse.t_end;
+  const std::size_t n0 = coarse.layers.front().cells;
+  if (fine.layers.front().cells != 2 * n0) {
+    ADD_FAILURE() << scene << ": the layers do not scale exactly from " << n << " to " << 2 * n << " cells";
+    return 1.0;
+  }
+  const double x_interface = coarse.layers.front().x1;
+  const RunResult a = run(coarse), b = run(fine);
+  EXPECT_EQ(a.steps, b.steps) << scene;
+  double worst = 0.0;
+  const auto compare = [&](const std::vector<double>& qa, const std::vector<double>& qb, double scale) {
+    for (std::size_t i = 0; i < qa.size(); ++i) worst = std::max(worst, std::abs(qb[i + n0] - qa[i]) / scale);
+  };
+  compare(a.cells.rho, b.cells.rho, max_abs(a.cells.rho));
+  compare(a.cells.u, b.cells.u, max_abs(a.cells.u));
+  const double stress = max_abs(a.cells.sigma);
+  compare(a.cells.p, b.cells.p, stress);
+  compare(a.cells.s, b.cells.s, stress);
+  std::vector<double> xa(a.cells.x), xb(b.cells.x);
+  for (double& x : xa) x -= x_interface;
+  for (double& x : xb) x = 2.0 * (x - x_interface);
+  compare(xa, xb, coarse.layers.back().x1 - coarse.layers.front().x0);
+  return worst;
+}
+
+TEST_P(Solvers, ARiemannProblemIsSelfSimilarInCells) {
+  // A Riemann problem has no length scale, and the scheme must not bring one: dt is cfl min dx / c
+  // (so it halves with dx), and every reconstruction, weight, sensor and ghost reads values and
+  // ratios of widths, never a width itself. So the run at 2N cells to t / 2 is the run at N cells
+  // to t, cell for cell from the impact plane, in the same number of steps, as long as no wave
+  // reaches the coarse run's ends. This is why a captured wave's imprint on the cells it crosses
+  // has the same amplitude at every N (solver/MODEL.md 1.8): only the number of steps grows.
+  // impact-plastic (Cu at 60 m/s onto Al, two segments and an interface) and wilkins-early (Al at
+  // 800 m/s onto Al, one segment; its strong shock is where the flattening acts), N = 100 and 200,
+  // the default and the named choices that change what is computed. The only difference is the
+  // rounding of the nodes' positions (x0 + i (x1 - x0) / n), carried through the run: measured
+  // 1.9e-9 of the ranges with z4 weights on primitive variables (impact-plastic, MHLLCEP), at most
+  // 2.5e-11 for the others. Bound 1e-8, 5x the largest; a dimensional constant in a kernel (a
+  // sensor on |dsigma/dx|, an absolute width in the weights, a dt cap) changes the step count or
+  // the cells at O(1) of its effect, and a wave that reaches the coarse run's end shows at 1e-8
+  // to 3e-5 (above).
+  const std::string solver = "scheme.riemann=" + std::string(GetParam());
+  const std::vector<std::vector<std::string>> configurations{
+      {solver},
+      {solver, "scheme.flattening=strong-shocks"},
+      {solver, "scheme.weights=liu", "scheme.mesh=uniform"},
+      {solver, "scheme.weights=z4", "scheme.variables=primitive"},
+      {solver, "scheme.reconstruction=first-order", "scheme.time=euler"}};
+  for (const auto& sets : configurations)
+    for (const auto& [scene, n] : {std::pair{"impact-plastic", 100}, std::pair{"wilkins-early", 400}}) {
+      const double worst = self_similarity_defect(scene, sets, static_cast<std::size_t>(n));
+      std::string what = scene;
+      for (const auto& s : sets) what += " " + s;
+      std::printf("self-similar %s: worst relative difference %.3g\n", what.c_str(), worst);
+      EXPECT_LE(worst, 1e-8) << what;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scheme, Solvers, ::testing::Values("mhllcep", "hllce"));
