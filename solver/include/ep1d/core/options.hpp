@@ -17,7 +17,8 @@
 //   of s_xx, third order where (4.15) alone is second); solver/CONVENTIONS.md explains both.
 // `flattening=strong-shocks` (MODEL.md 4.1) is a candidate for the default, not yet the default: it
 // leaves the plastic zone behind strong shocks far nearer the yield surface, at a first-order strong
-// shock, and some of its plateau errors rise at N = 3200 for reasons not yet measured.
+// shock; the yield deficits of its that do not fall with N are imprints of ~1e-6 density errors
+// fixed in cells (MODEL.md 4.1).
 // kPaperOptions is the paper's configuration, reproduced as printed. Every output and golden
 // records the resolved struct (io/options_json.hpp).
 #pragma once
@@ -96,7 +97,7 @@ constexpr std::string_view choice_kind(WenoMesh) noexcept { return "WENO mesh co
 enum class Flattening { none, strong_shocks };
 inline constexpr std::array<Choice<Flattening>, 2> kFlattenings{{
     {"none", Flattening::none, "the faces as WENO3 reconstructs them (the paper's; the default)"},
-    {"strong-shocks", Flattening::strong_shocks, "in a material that can yield, WENO3's face increments scaled towards first order near a strong compression: by 1 - f, f rising from 0 to 1 as the largest compression jump |sigma_{j+1} - sigma_{j-1}| / (rho c^2) of the cells within two of the cell goes from 0.01 to 0.02 (above every metal's yield strain, so elastic precursors and weak plastic shocks keep the full reconstruction; scheme/reconstruction.hpp, ShockFlattening; MODEL.md 4.1). A nearly monotone captured strong shock leaves the plastic zone behind it on the yield surface, where WENO3's ringing unloads it (MODEL.md 1.8): on the scene families the worst yield deficit falls from 0.13 to 6e-3 and the overdriven members' s_xx orders rise from 0.37 to >= 0.91. Such shocks are first order, so their L1 errors are larger (~1.7x at the 800 m/s wilkins impact); smooth data and the paper's weak-shock scenes are untouched, bit for bit (WENO3 only; NOT the default: on a few family members its plateau errors rise at N = 3200, MODEL.md 4.1)"},
+    {"strong-shocks", Flattening::strong_shocks, "in a material that can yield, WENO3's face increments scaled towards first order near a strong compression: by 1 - f, f rising from 0 to 1 as the largest compression jump |sigma_{j+1} - sigma_{j-1}| / (rho c^2) of the cells within two of the cell goes from 0.01 to 0.02 (above every metal's yield strain, so elastic precursors and weak plastic shocks keep the full reconstruction; scheme/reconstruction.hpp, ShockFlattening; MODEL.md 4.1). A nearly monotone captured strong shock leaves the plastic zone behind it on the yield surface, where WENO3's ringing unloads it (MODEL.md 1.8): on the scene families the worst yield deficit falls from 0.13 to 6e-3 and the overdriven members' s_xx orders rise from 0.37 to >= 0.91. Such shocks are first order, so their L1 errors are larger (~1.7x at the 800 m/s wilkins impact); smooth data and the paper's weak-shock scenes are untouched, bit for bit (WENO3 only; NOT the default: the few of its yield deficits that do not fall with N, up to 1.2e-3 at N = 6400, are imprints of ~1e-6 density errors fixed in cells, MODEL.md 4.1)"},
 }};
 constexpr std::span<const Choice<Flattening>> choices(Flattening) noexcept { return kFlattenings; }
 constexpr std::string_view choice_kind(Flattening) noexcept { return "flattening"; }
