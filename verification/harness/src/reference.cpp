@@ -298,7 +298,7 @@ Profile project_in_mass(const Profile& fine, const Profile& coarse) {
   };
   // Value of fine field q (or 1/rho when `volume`) in cell k, and the neighbours for the parabola.
   const auto value = [&](std::size_t f, bool volume, std::size_t k) {
-    return volume ? 1.0 / fine[Field::rho][k] : fine.field[f][k];
+    return volume ? 1.0 / fine[Field::rho][k] : fine.field.value[f][k];
   };
   const auto integral = [&](std::size_t f, bool volume, std::size_t j, double xi0, double xi1) {
     const double q0 = value(f, volume, j);
@@ -333,7 +333,7 @@ Profile project_in_mass(const Profile& fine, const Profile& coarse) {
       ++j;
     }
     if (!(w_sum > 0.0)) throw InputError("reference", "the fine mesh does not cover coarse cell " + std::to_string(i));
-    for (std::size_t f = 0; f < kFields.size(); ++f) out.field[f][i] = acc[f] / w_sum;
+    for (std::size_t f = 0; f < kFields.size(); ++f) out.field.value[f][i] = acc[f] / w_sum;
     out[Field::rho][i] = w_sum / volume;
     out[Field::s_xx][i] = s_vol / volume;
     coarse_lo = coarse_hi;

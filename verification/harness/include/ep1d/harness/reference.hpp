@@ -47,13 +47,28 @@ inline constexpr std::array<Choice<Field>, 5> kFields{{
 constexpr std::span<const Choice<Field>> choices(Field) noexcept { return kFields; }
 constexpr std::string_view choice_kind(Field) noexcept { return "field"; }
 
+/// One T per field, indexed by Field; `value` is in kFields' order.
+template <class T>
+struct ByField {
+  std::array<T, kFields.size()> value{};
+  [[nodiscard]] const T& operator[](Field f) const noexcept { return value[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] T& operator[](Field f) noexcept { return value[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] auto begin() noexcept { return value.begin(); }
+  [[nodiscard]] auto end() noexcept { return value.end(); }
+  [[nodiscard]] auto begin() const noexcept { return value.begin(); }
+  [[nodiscard]] auto end() const noexcept { return value.end(); }
+};
+
+/// One number per field (an L1 error, an order), indexed by Field as Profile's columns are.
+using PerField = ByField<double>;
+
 /// Cell profiles of one solution: per-cell fields plus what the projection needs.
 struct Profile {
   std::vector<double> x, dx, mass;
   std::vector<std::uint32_t> material;  ///< per cell (stencils of the projection stay in one material)
-  std::array<std::vector<double>, kFields.size()> field;  ///< indexed by Field
-  [[nodiscard]] const std::vector<double>& operator[](Field f) const { return field[static_cast<std::size_t>(f)]; }
-  [[nodiscard]] std::vector<double>& operator[](Field f) { return field[static_cast<std::size_t>(f)]; }
+  ByField<std::vector<double>> field;
+  [[nodiscard]] const std::vector<double>& operator[](Field f) const { return field[f]; }
+  [[nodiscard]] std::vector<double>& operator[](Field f) { return field[f]; }
   [[nodiscard]] std::size_t cells() const noexcept { return x.size(); }
 };
 
@@ -88,13 +103,6 @@ struct ExactOnMesh {
   std::vector<double> node_x, node_u;
 };
 [[nodiscard]] ExactOnMesh exact_on_mesh(const ExactReference& ref, const scheme::Scene& scene, double t);
-
-/// One number per field, indexed by Field (as Profile's columns are).
-struct PerField {
-  std::array<double, kFields.size()> value{};
-  [[nodiscard]] double operator[](Field f) const noexcept { return value[static_cast<std::size_t>(f)]; }
-  [[nodiscard]] double& operator[](Field f) noexcept { return value[static_cast<std::size_t>(f)]; }
-};
 
 /// L1 errors of a run of `scene` in every field against the exact cell averages on the run's own
 /// masses (exact_on_mesh at the run's t): sum_i |q_i - qbar_i| dx_i, dx_i the run's widths. Where a discontinuity cuts a cell the cell is compared with its exact average,
