@@ -273,9 +273,10 @@ TEST_P(Solvers, ARiemannProblemIsSelfSimilarInCells) {
   // to t, cell for cell from the impact plane, in the same number of steps, as long as no wave
   // reaches the coarse run's ends. This is why a captured wave's imprint on the cells it crosses
   // has the same amplitude at every N (solver/MODEL.md 1.8): only the number of steps grows.
-  // impact-plastic (Cu at 60 m/s onto Al, two segments and an interface) and wilkins-early (Al at
-  // 800 m/s onto Al, one segment; its strong shock is where the flattening acts), N = 100 and 200,
-  // the default and the named choices that change what is computed. The only difference is the
+  // impact-plastic (Cu at 60 m/s onto Al, two segments and an interface) at N = 100 and 200, and
+  // wilkins-early (Al at 800 m/s onto Al, one segment; its strong shock is where the flattening
+  // acts) at N = 400 and 800, where its flyer is 40 cells; the default and the named choices that
+  // change what is computed. The only difference is the
   // rounding of the nodes' positions (x0 + i (x1 - x0) / n), carried through the run: measured
   // 1.9e-9 of the ranges with z4 weights on primitive variables (impact-plastic, MHLLCEP), at most
   // 2.5e-11 for the others. Bound 1e-8, 5x the largest; a dimensional constant in a kernel (a
