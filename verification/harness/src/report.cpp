@@ -283,12 +283,12 @@ std::string families_report(const ReportSpec& spec, const std::string& stamp, co
     return FamilyConfig{std::move(label), variant_sets(variant, "variant"), full};
   };
   const std::vector<FamilyConfig> cfgs = {
-      config("default (MHLLCEP, z-hybrid weights)", "default", true),
+      config("default (MHLLCEP, z-hybrid weights, flattening at strong shocks)", "default", true),
       config("the paper's configuration (MHLLCEP, liu weights, uniform-mesh coefficients, rate form)", "paper", false),
-      config("HLLCE (z-hybrid weights)", "hllce", false),
-      config("MHLLCEP, z-hybrid weights, flattening at strong shocks (a candidate default)", "mhllcep-flattening", false),
-      config("MHLLCEP, z4 weights", "mhllcep-z4", false),
-      config("MHLLCEP, z-squared weights (z-hybrid's shock-side factors alone)", "mhllcep-z-squared", false),
+      config("HLLCE (z-hybrid weights, flattening at strong shocks)", "hllce", false),
+      config("MHLLCEP, z-hybrid weights, no flattening (the former default)", "mhllcep-no-flattening", false),
+      config("MHLLCEP, z4 weights, flattening at strong shocks", "mhllcep-z4", false),
+      config("MHLLCEP, z-squared weights (z-hybrid's shock-side factors alone), flattening at strong shocks", "mhllcep-z-squared", false),
   };
   const fs::path dir = fs::path(spec.scenes_dir).parent_path() / "families";
   std::vector<fs::path> files;

@@ -20,7 +20,7 @@ constexpr std::array<Sets, 3> kHllceFirst{"scheme.riemann=hllce", "scheme.recons
 constexpr std::array<Sets, 5> kPaper{"scheme.riemann=mhllcep", "scheme.weights=liu", "scheme.mesh=uniform",
                                      "scheme.flattening=none", "scheme.stress_update=rate"};
 constexpr std::array<Sets, 2> kMhllcepZ4{"scheme.riemann=mhllcep", "scheme.weights=z4"};
-constexpr std::array<Sets, 2> kMhllcepFlattening{"scheme.riemann=mhllcep", "scheme.flattening=strong-shocks"};
+constexpr std::array<Sets, 2> kMhllcepNoFlattening{"scheme.riemann=mhllcep", "scheme.flattening=none"};
 constexpr std::array<Sets, 2> kMhllcepZSquared{"scheme.riemann=mhllcep", "scheme.weights=z-squared"};
 constexpr std::array<Sets, 2> kHllceZ4{"scheme.riemann=hllce", "scheme.weights=z4"};
 constexpr std::array<Sets, 2> kMhllcepLiu{"scheme.riemann=mhllcep", "scheme.weights=liu"};
@@ -54,8 +54,8 @@ constexpr std::array<Variant, 21> kVariants{{
     {"paper", kPaper, "mhllcep weno3-liu (paper)",
      "the paper's scheme as printed: MHLLCEP, liu weights, uniform-mesh coefficients, no flattening, rate form (4.15)"},
     {"mhllcep-z4", kMhllcepZ4, "mhllcep weno3-z4", "MHLLCEP, characteristic WENO3 with the four-point z4 weights"},
-    {"mhllcep-flattening", kMhllcepFlattening, "mhllcep weno3 flattened",
-     "MHLLCEP, characteristic WENO3 with the z-hybrid weights and the flattening at strong shocks"},
+    {"mhllcep-no-flattening", kMhllcepNoFlattening, "mhllcep weno3 unflattened",
+     "MHLLCEP, characteristic WENO3 with the z-hybrid weights and no flattening at strong shocks"},
     {"mhllcep-z-squared", kMhllcepZSquared, "mhllcep weno3-z-squared",
      "MHLLCEP, characteristic WENO3 with the z-squared weights (z4 with the WENO3-Z indicator)"},
     {"hllce-z4", kHllceZ4, "hllce weno3-z4", "HLLCE, characteristic WENO3 with the four-point z4 weights"},

@@ -44,37 +44,40 @@ function(ep1d_accuracy_ladder name ladder labels timeout)
     LABELS ${labels} TIMEOUT ${timeout})
   set_tests_properties(convergence.accuracy.${name} PROPERTIES FIXTURES_SETUP accuracy_${name})
 endfunction()
-ep1d_accuracy_ladder(primitive-2000 table "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu)
-ep1d_accuracy_ladder(characteristic-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu)
-ep1d_accuracy_ladder(primitive-8000 table-8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu)
+ep1d_accuracy_ladder(primitive-2000 table "convergence" 300 --set scheme.variables=primitive --set scheme.weights=liu --set scheme.flattening=none)
+ep1d_accuracy_ladder(characteristic-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=liu --set scheme.flattening=none)
+ep1d_accuracy_ladder(primitive-8000 table-8000 "convergence;slow" 900 --set scheme.variables=primitive --set scheme.weights=liu --set scheme.flattening=none)
 # The four-point weights (the variant that meets the shock scenes' order band) on the
 # paper's characteristic variables.
-ep1d_accuracy_ladder(characteristic-z4-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4)
+ep1d_accuracy_ladder(characteristic-z4-2000 table "convergence" 300 --set scheme.variables=characteristic --set scheme.weights=z4 --set scheme.flattening=none)
 # The scale-invariant weights (a candidate for the shock scenes), recorded against the table.
-ep1d_accuracy_ladder(characteristic-liu-relative-2000 table "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative)
+ep1d_accuracy_ladder(characteristic-liu-relative-2000 table "convergence;slow" 600 --set scheme.variables=characteristic --set scheme.weights=liu-relative --set scheme.flattening=none)
 # Every named choice at its design order on the smooth scene (MHLLCEP, characteristic variables and
 # the defaults unless named): the card's ladder "smooth", N = 50 ... 800 against N = 3200 (an integer
 # ratio, 4 from the finest level: at third order the reference's own error is 1/64 of the finest
 # level's). Slow tier (about 30 s each here, minutes under the sanitizers of the checked preset).
-ep1d_accuracy_ladder(smooth-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4)
-ep1d_accuracy_ladder(smooth-liu-3200 smooth "convergence;slow" 600 --set scheme.weights=liu)
-ep1d_accuracy_ladder(smooth-js-3200 smooth "convergence;slow" 600 --set scheme.weights=js)
-ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s)
-ep1d_accuracy_ladder(smooth-z4-primitive-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive)
-ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos)
-ep1d_accuracy_ladder(smooth-z4-uniform-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform)
-ep1d_accuracy_ladder(smooth-z4-rate-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate)
+# These ladders and the Table 5.1 ones above run without the default's flattening at strong shocks:
+# it also flattens this scene's wave at N = 50 (solver/MODEL.md 4.1), which would mix a first-order
+# coarsest level into every choice's orders. smooth-default-3200 keeps it: the default's orders.
+ep1d_accuracy_ladder(smooth-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-liu-3200 smooth "convergence;slow" 600 --set scheme.weights=liu --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-js-3200 smooth "convergence;slow" 600 --set scheme.weights=js --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-characteristic-s-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=characteristic-s --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-primitive-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-primitive-eos-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.variables=primitive-eos --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-uniform-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.mesh=uniform --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-rate-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.stress_update=rate --set scheme.flattening=none)
 ep1d_accuracy_ladder(smooth-default-3200 smooth "convergence;slow" 600)
-ep1d_accuracy_ladder(smooth-z-squared-3200 smooth "convergence;slow" 600 --set scheme.weights=z-squared)
-ep1d_accuracy_ladder(smooth-z-3200 smooth "convergence;slow" 600 --set scheme.weights=z)
-ep1d_accuracy_ladder(smooth-hllce-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce)
-ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware)
+ep1d_accuracy_ladder(smooth-z-squared-3200 smooth "convergence;slow" 600 --set scheme.weights=z-squared --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z-3200 smooth "convergence;slow" 600 --set scheme.weights=z --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-hllce-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware --set scheme.flattening=none)
 ep1d_accuracy_ladder(smooth-first-order-3200 smooth "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
 # The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: the
 # card's shorter ladder "smooth-exact-solver", N = 50, 100, 200 against N = 800 (the same ratio 4;
 # about 3.5 min each).
-ep1d_accuracy_ladder(smooth-z4-exact-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact)
-ep1d_accuracy_ladder(smooth-z4-exact-shock-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock)
+ep1d_accuracy_ladder(smooth-z4-exact-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-exact-shock-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock --set scheme.flattening=none)
 set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 accuracy_smooth-z4-plastic-aware-3200
     accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-800 accuracy_smooth-z4-exact-shock-800
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200

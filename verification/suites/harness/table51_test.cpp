@@ -184,6 +184,7 @@ struct Design {
   double l1, linf;    ///< lower bounds on every level's L1 and Linf order, every field
   const char* s_l1;   ///< nullptr, or a note that s_xx has its own L1 bound (below)
   double s_min_l1;
+  double first_l1 = -1.0, first_linf = -1.0;  ///< if >= 0: the first level's own bounds (50 -> 100)
 };
 
 void check_design(const Design& d) {
@@ -198,8 +199,9 @@ void check_design(const Design& d) {
     const auto linf = study["fields"][f]["Linf_order"].get<std::vector<double>>();
     const double min_l1 = d.s_l1 && std::string(f) == "s_xx" ? d.s_min_l1 : d.l1;
     for (std::size_t k = 0; k < l1.size(); ++k) {
-      EXPECT_GE(l1[k], min_l1) << d.study << ": " << f << " L1 order between levels " << k << " and " << k + 1;
-      EXPECT_GE(linf[k], d.linf) << d.study << ": " << f << " Linf order between levels " << k << " and " << k + 1;
+      const bool own = k == 0 && d.first_l1 >= 0.0;
+      EXPECT_GE(l1[k], own ? d.first_l1 : min_l1) << d.study << ": " << f << " L1 order between levels " << k << " and " << k + 1;
+      EXPECT_GE(linf[k], own ? d.first_linf : d.linf) << d.study << ": " << f << " Linf order between levels " << k << " and " << k + 1;
     }
   }
 }
@@ -276,7 +278,13 @@ TEST(SmoothOrders, TheDefaultHybridWeightsAreThirdOrder) {
   // 3.01-3.03 in every field and norm between 400 and 800. Bounds: every level L1 2.1 and Linf 1.0
   // (below the blend's switch-off); the last level L1 and Linf 2.9, so a sensor that fires on
   // resolved smooth data (z-squared's second order) fails.
-  check_design({"smooth-default-3200", 2.1, 1.0, nullptr, 0.0});
+  // The default's flattening at strong shocks acts at N = 50 too (MODEL.md 4.1: the wave's strain
+  // changes by more than its onset 0.01 over two cells in the compressions) and not from N = 100 on
+  // (ShockFlattening.ThePapersWeakShockScenesAndSmoothDataRunBitForBitAsWithout). Its first-order
+  // faces there make N = 50 more accurate (u's L1 8.0e-4 against 1.07e-3 without), so the first
+  // level's orders read lower: measured L1 1.73 (u) to 2.85, Linf 0.72 (u) to 2.15. Its own bounds:
+  // L1 1.6 and Linf 0.6, the measured minima less ~0.1; the levels from N = 100 keep the bounds above.
+  check_design({"smooth-default-3200", 2.1, 1.0, nullptr, 0.0, 1.6, 0.6});
   const json study = load("accuracy-smooth-default-3200.json");
   for (const char* f : kSmoothFields) {
     EXPECT_GE(study["fields"][f]["L1_order"].back().get<double>(), 2.9) << f;

@@ -56,13 +56,13 @@ struct Case {
   const char* scene;
   std::vector<std::string> sets;
   /// Measured at N = 400 (the scenes' own counts) with the default scheme (z-hybrid weights,
-  /// cell-width coefficients clipped at the width ratio 1.2, average-rate stress update), rho,
-  /// u, p, s_xx, sigma (NaN: the
+  /// cell-width coefficients clipped at the width ratio 1.2, flattening at strong shocks,
+  /// average-rate stress update) and the case's overrides, rho, u, p, s_xx, sigma (NaN: the
   /// field is not checked - s_xx in a fluid). The bounds are 1.5x these, with floors of 1e-4
   /// (L1_rel) and 2e-3 (overshoot, 0.2 % of the jump): room for round-off-level changes of the
   /// kernels (FMA, summation order) that move a shock by a fraction of a cell, while a lost order of
-  /// accuracy or an oscillating shock fails by far more (a first-order run of the same scene has
-  /// 2-4x the L1_rel; an unlimited shock overshoots by 10-30 %).
+  /// accuracy or an oscillating shock fails by far more (a first-order run of a scene with smooth
+  /// parts or weak waves has 2-4x the L1_rel; an unlimited shock overshoots by 10-30 %).
   std::array<double, 5> l1_measured;
   std::array<double, 5> overshoot_measured;
 };
@@ -88,12 +88,38 @@ TEST_P(HardScene, RunsStablyAndAgreesWithTheExactSolution) {
   RecordProperty("max_l1_rel", std::to_string(o.max_l1_rel()));
 }
 
+/// The scene, then each override's value ("none" as no_<option>): toro_2_primitive,
+/// overdriven_al_al_no_flattening.
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string n = info.param.scene;
+  for (const std::string& set : info.param.sets) {
+    const std::size_t dot = set.find('.');
+    const std::size_t eq = set.find('=');
+    const std::string key = set.substr(dot + 1, eq - dot - 1);
+    const std::string value = set.substr(eq + 1);
+    n += value == "none" ? "_no_" + key : "_" + value;
+  }
+  for (char& ch : n)
+    if (ch == '-') ch = '_';
+  return n;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Scenes, HardScene,
     ::testing::Values(
-        // Overdriven impacts: one shock each way (the plastic shock outruns the precursor).
-        Case{"overdriven-al-al", {}, {5.443e-03, 2.188e-03, 3.997e-03, 2.244e-02, 4.108e-03}, {0.0001, 0.0000, 0.0001, 0.0000, 0.0001}},
-        Case{"overdriven-cu-al", {}, {7.484e-04, 2.279e-03, 4.582e-03, 1.574e-02, 4.676e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
+        // Overdriven impacts: one shock each way (the plastic shock outruns the precursor). Every
+        // wave is a strong shock, which the default flattens to first order (MODEL.md 4.1), so its
+        // L1 errors are those of first-order faces under TVD-RK3 (measured 0.93-0.97x them, s_xx
+        // 0.72-0.77x), 1.0-1.5x first-order Godunov's with forward Euler (whose time error cancels
+        // part of the upwind dissipation at CFL 0.5, TVD-RK3's does not) and 2.1-3.1x WENO3's
+        // without flattening. The unflattened and first-order cases keep the test of WENO3 and of
+        // the first-order path on these shocks.
+        Case{"overdriven-al-al", {}, {1.639e-02, 6.569e-03, 1.255e-02, 5.000e-02, 1.274e-02}, {0.0000, 0.0000, 0.0004, 0.0000, 0.0002}},
+        Case{"overdriven-cu-al", {}, {2.323e-03, 7.095e-03, 1.399e-02, 3.343e-02, 1.416e-02}, {0.0000, 0.0000, 0.0004, 0.0000, 0.0002}},
+        Case{"overdriven-al-al", {"scheme.flattening=none"}, {5.443e-03, 2.188e-03, 3.997e-03, 2.244e-02, 4.108e-03}, {0.0001, 0.0000, 0.0001, 0.0000, 0.0001}},
+        Case{"overdriven-cu-al", {"scheme.flattening=none"}, {7.484e-04, 2.279e-03, 4.582e-03, 1.574e-02, 4.676e-03}, {0.0000, 0.0000, 0.0001, 0.0000, 0.0001}},
+        Case{"overdriven-al-al", {"scheme.reconstruction=first-order", "scheme.time=euler"}, {1.114e-02, 4.494e-03, 8.415e-03, 4.503e-02, 8.625e-03}, {0.0000, 0.0000, 0.0002, 0.0000, 0.0002}},
+        Case{"overdriven-cu-al", {"scheme.reconstruction=first-order", "scheme.time=euler"}, {1.868e-03, 5.307e-03, 1.082e-02, 3.433e-02, 1.102e-02}, {0.0000, 0.0000, 0.0003, 0.0000, 0.0002}},
         // Strong release: elastic precursors and plastic fans into ~4 GPa tension.
         Case{"separation-cu", {}, {7.759e-03, 3.780e-03, 7.549e-03, 1.454e-02, 7.645e-03}, {0.0230, 0.0000, 0.0027, 0.0000, 0.0000}},
         // Fluid limit: the piston without strength (no post-shock overshoot with the default weights).
@@ -115,13 +141,7 @@ INSTANTIATE_TEST_SUITE_P(
         // weights alone, 16 % with the liu weights). rho's range spans both materials (1 to 9000 kg/m^3), so its L1_rel is tiny.
         Case{"gas-drives-copper", {}, {2.247e-06, 1.056e-02, 3.120e-03, 4.469e-03, 4.466e-03}, {0.0000, 0.0006, 0.0000, 0.0000, 0.0000}},
         Case{"piston-cfl09", {}, {6.272e-03, 6.279e-03, 6.260e-03, 7.231e-03, 6.320e-03}, {0.0002, 0.0000, 0.0039, 0.0000, 0.0000}}),
-    [](const ::testing::TestParamInfo<Case>& p) {
-      std::string n = p.param.scene;
-      if (!p.param.sets.empty()) n += "_primitive";
-      for (char& ch : n)
-        if (ch == '-') ch = '_';
-      return n;
-    });
+    case_name);
 
 // ---- Scenes that stop: the documented blow-up diagnostic (error.hpp, CONVENTIONS "Errors"). ----
 

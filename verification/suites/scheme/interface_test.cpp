@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ep1d/core/strength.hpp"
@@ -41,8 +42,9 @@ namespace {
 
 // ---- Star states either side of the contact, against the exact solution -------------------------
 
-/// Bounds of one scene (the same for liu and z4 weights; each is 2-3 x the larger of the two
-/// measured values at N = 400, quoted as liu / z4 in kInterfaceScenes).
+/// Bounds of one scene (the same for liu and z4 weights without the flattening, and for the default
+/// z-hybrid weights with it; each is 2-3 x the largest measured value at N = 400, quoted in
+/// kInterfaceScenes).
 struct StarBounds {
   double node;     ///< u*, sigma* at the interface node
   double contact;  ///< u, sigma of the two cells either side of the contact
@@ -54,6 +56,7 @@ struct StarBounds {
 struct InterfaceScene {
   const char* scene;
   const char* weights;
+  const char* flattening;
   /// Plateau cells: at least `wave_cells` cell widths inside the exact innermost wave (x_event + tail t),
   /// and at least 3 cells from the contact (the contact cells keep the impact's start-up error in rho,
   /// p, e, since a Lagrangian cell exchanges no mass: impact-plastic, z4, rho error 2.9e-5 next to the
@@ -62,7 +65,7 @@ struct InterfaceScene {
   StarBounds bounds;
 };
 
-void PrintTo(const InterfaceScene& c, std::ostream* os) { *os << c.scene << " " << c.weights; }
+void PrintTo(const InterfaceScene& c, std::ostream* os) { *os << c.scene << " " << c.weights << " " << c.flattening; }
 
 // Measured at N = 400 (node; contact cells; plateau rho, u, stress), liu / z4:
 //   impact-plastic (and its mirror, the same numbers mirrored):
@@ -78,25 +81,45 @@ void PrintTo(const InterfaceScene& c, std::ostream* os) { *os << c.scene << " " 
 //   (with the default cell-width coefficients (CONVENTIONS.md) the liu node error is 7.1e-2:
 //   the same noise, which the linear weights of the cell widths spread differently; its bound is
 //   1e-1 and z4's, 1.7e-6, keeps the scene's test of the node)
+// With the default (z-hybrid weights, flattening at strong shocks) the paper's scenes and
+// gas-drives-copper are within the same bounds (impact-plastic: 8.3e-5; 8.3e-5; 1.3e-5; 1.3e-3;
+// 2.6e-3; impact-elastic: 1.8e-5; 1.8e-5; 2.2e-5; 2.0e-3; 2.4e-3; gas-drives-copper: 2.5e-6;
+// 2.8e-6; 2.9e-7; 1.4e-3; 2.5e-5). At the overdriven Cu/Al contact the flattening makes the
+// start-up of the two strong shocks first order, and first order leaves the larger start-up error
+// in the density of the cells next to the contact (an entropy error of the contact family, fixed in
+// its cells like wall heating: MODEL.md 1.8), so the node and contact cells are better and rho
+// worse. With flattening, z-hybrid / z4 / liu:
+//   overdriven-cu-al: 4.1e-5 / 5.9e-5 / 1.2e-4; 1.1e-4 / 2.6e-4 / 4.5e-4; 7.7e-3 / 7.7e-3 / 7.7e-3;
+//     1.7e-3 / 8.4e-4 / 6.5e-4; 4.4e-3 / 2.3e-3 / 1.4e-3
+//   (in rho, the 2nd and 16th cells right of the contact: first-order Godunov 1.5e-2 and 1.2e-3,
+//   the flattened default 1.7e-2 and 1.9e-3, without flattening 7.4e-3 and 1.5e-4).
 // A reconstruction whose stencil crosses the interface (the real neighbour instead of the ghost)
 // gives contact-cell errors of 0.97 (impact-plastic, z4), 0.57 (impact-elastic, z4), 7.5e-5
 // (impact-elastic, liu), 0.14 (overdriven-cu-al, z4).
 constexpr StarBounds kImpactPlastic{2e-3, 2e-3, 1e-4, 5e-3, 2e-2};
 constexpr StarBounds kImpactElastic{3e-5, 3e-5, 2e-4, 2e-2, 2e-2};
 constexpr StarBounds kOverdriven{3e-3, 4e-3, 3e-3, 2e-3, 1e-2};
+constexpr StarBounds kOverdrivenFlattened{3e-4, 1e-3, 2e-2, 4e-3, 1e-2};
 constexpr StarBounds kGasDrivesCopper{1e-1, 2e-1, 4e-5, 2e-1, 8e-3};
 
 const InterfaceScene kInterfaceScenes[] = {
-    {"impact-plastic", "liu", 8, kImpactPlastic},
-    {"impact-plastic", "z4", 8, kImpactPlastic},
-    {"impact-plastic-mirror", "liu", 8, kImpactPlastic},
-    {"impact-plastic-mirror", "z4", 8, kImpactPlastic},
-    {"impact-elastic", "liu", 8, kImpactElastic},
-    {"impact-elastic", "z4", 8, kImpactElastic},
-    {"hard/overdriven-cu-al", "liu", 8, kOverdriven},
-    {"hard/overdriven-cu-al", "z4", 8, kOverdriven},
-    {"hard/gas-drives-copper", "liu", 20, kGasDrivesCopper},
-    {"hard/gas-drives-copper", "z4", 20, kGasDrivesCopper},
+    {"impact-plastic", "liu", "none", 8, kImpactPlastic},
+    {"impact-plastic", "z4", "none", 8, kImpactPlastic},
+    {"impact-plastic-mirror", "liu", "none", 8, kImpactPlastic},
+    {"impact-plastic-mirror", "z4", "none", 8, kImpactPlastic},
+    {"impact-elastic", "liu", "none", 8, kImpactElastic},
+    {"impact-elastic", "z4", "none", 8, kImpactElastic},
+    {"hard/overdriven-cu-al", "liu", "none", 8, kOverdriven},
+    {"hard/overdriven-cu-al", "z4", "none", 8, kOverdriven},
+    {"hard/gas-drives-copper", "liu", "none", 20, kGasDrivesCopper},
+    {"hard/gas-drives-copper", "z4", "none", 20, kGasDrivesCopper},
+    {"impact-plastic", "z-hybrid", "strong-shocks", 8, kImpactPlastic},
+    {"impact-plastic-mirror", "z-hybrid", "strong-shocks", 8, kImpactPlastic},
+    {"impact-elastic", "z-hybrid", "strong-shocks", 8, kImpactElastic},
+    {"hard/overdriven-cu-al", "z-hybrid", "strong-shocks", 8, kOverdrivenFlattened},
+    {"hard/overdriven-cu-al", "z4", "strong-shocks", 8, kOverdrivenFlattened},
+    {"hard/overdriven-cu-al", "liu", "strong-shocks", 8, kOverdrivenFlattened},
+    {"hard/gas-drives-copper", "z-hybrid", "strong-shocks", 20, kGasDrivesCopper},
 };
 
 class InterfaceStarStates : public ::testing::TestWithParam<InterfaceScene> {};
@@ -104,7 +127,8 @@ class InterfaceStarStates : public ::testing::TestWithParam<InterfaceScene> {};
 TEST_P(InterfaceStarStates, MatchTheExactSolutionOnBothSidesOfTheContact) {
   const InterfaceScene& c = GetParam();
   const StarBounds& b = c.bounds;
-  const Scene sc = test::load_scene(c.scene, {std::string("scheme.weights=") + c.weights}, 400);
+  const Scene sc = test::load_scene(
+      c.scene, {std::string("scheme.weights=") + c.weights, std::string("scheme.flattening=") + c.flattening}, 400);
   ASSERT_EQ(sc.options.riemann, RiemannSolverKind::mhllcep);
   const harness::ExactReference ref = harness::exact_reference(sc);
   const exact::ExactSolution& ex = ref.solution;
@@ -167,6 +191,7 @@ TEST_P(InterfaceStarStates, MatchTheExactSolutionOnBothSidesOfTheContact) {
 INSTANTIATE_TEST_SUITE_P(Scenes, InterfaceStarStates, ::testing::ValuesIn(kInterfaceScenes),
                          [](const ::testing::TestParamInfo<InterfaceScene>& i) {
                            std::string n = std::string(i.param.scene) + "_" + i.param.weights;
+                           if (std::string_view(i.param.flattening) != "none") n += std::string("_") + i.param.flattening;
                            for (char& ch : n)
                              if (ch == '-' || ch == '/') ch = '_';
                            return n;

@@ -9,6 +9,7 @@
 #include <vector>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "ep1d/core/strength.hpp"
 #include "ep1d/io/json_reader.hpp"
@@ -170,16 +171,24 @@ Mesh final_mesh(const std::string& scene, std::size_t n, const std::string& f) {
 }
 
 TEST(ShockFlattening, ThePapersWeakShockScenesAndSmoothDataRunBitForBitAsWithout) {
-  // MODEL.md 4.1: the sensor's onset (a strain jump of 0.01) is above every compression of the
-  // paper's scenes (copper and aluminium at 20-100 m/s) and of the smooth accuracy scene, so
-  // f = 0 in every cell at every stage and the faces are the unflattened ones exactly.
-  for (const char* scene : {"piston", "impact-plastic", "impact-elastic", "accuracy"}) {
-    const Mesh a = final_mesh(scene, 400, "strong-shocks"), b = final_mesh(scene, 400, "none");
-    EXPECT_EQ(a.x, b.x) << scene;
-    EXPECT_EQ(a.momentum, b.momentum) << scene;
-    EXPECT_EQ(a.energy, b.energy) << scene;
-    EXPECT_EQ(a.s, b.s) << scene;
+  // MODEL.md 4.1: the sensor's onset (a strain jump of 0.01 over two cells) is above every
+  // compression of the paper's scenes (copper and aluminium at 20-100 m/s) and of the smooth
+  // accuracy scene from N = 100 on, so f = 0 in every cell at every stage and the faces are the
+  // unflattened ones exactly.
+  for (const auto& [scene, n] : {std::pair{"piston", 400}, std::pair{"impact-plastic", 400}, std::pair{"impact-elastic", 400},
+                                 std::pair{"accuracy", 400}, std::pair{"accuracy", 100}}) {
+    const auto cells = static_cast<std::size_t>(n);
+    const Mesh a = final_mesh(scene, cells, "strong-shocks"), b = final_mesh(scene, cells, "none");
+    EXPECT_EQ(a.x, b.x) << scene << " N = " << n;
+    EXPECT_EQ(a.momentum, b.momentum) << scene << " N = " << n;
+    EXPECT_EQ(a.energy, b.energy) << scene << " N = " << n;
+    EXPECT_EQ(a.s, b.s) << scene << " N = " << n;
   }
+  // At N = 50 the accuracy scene's 10 % wave changes its strain by more than 0.01 over two cells
+  // in its compressions, and the sensor cannot tell that from a shock: the limit of the claim above
+  // (the smooth orders' first level, table51_test.cpp).
+  const Mesh a = final_mesh("accuracy", 50, "strong-shocks"), b = final_mesh("accuracy", 50, "none");
+  EXPECT_NE(a.momentum, b.momentum);
 }
 
 TEST(ShockFlattening, ActsOnTheStrongShocksOfThe800MsImpact) {

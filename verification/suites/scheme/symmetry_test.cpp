@@ -275,9 +275,9 @@ TEST_P(Solvers, ARiemannProblemIsSelfSimilarInCells) {
   // has the same amplitude at every N (solver/MODEL.md 1.8): only the number of steps grows.
   // impact-plastic (Cu at 60 m/s onto Al, two segments and an interface) at N = 100 and 200, and
   // wilkins-early (Al at 800 m/s onto Al, one segment; its strong shock is where the flattening
-  // acts) at N = 400 and 800, where its flyer is 40 cells; the default and the named choices that
-  // change what is computed. The only difference is the
-  // rounding of the nodes' positions (x0 + i (x1 - x0) / n), carried through the run: measured
+  // acts) at N = 400 and 800, where its flyer is 40 cells; the default (which flattens there) and
+  // the named choices that change what is computed. The only difference is the rounding of the
+  // nodes' positions (x0 + i (x1 - x0) / n), carried through the run: measured
   // 1.9e-9 of the ranges with z4 weights on primitive variables (impact-plastic, MHLLCEP), at most
   // 2.5e-11 for the others. Bound 1e-8, 5x the largest; a dimensional constant in a kernel (a
   // sensor on |dsigma/dx|, an absolute width in the weights, a dt cap) changes the step count or
@@ -286,7 +286,7 @@ TEST_P(Solvers, ARiemannProblemIsSelfSimilarInCells) {
   const std::string solver = "scheme.riemann=" + std::string(GetParam());
   const std::vector<std::vector<std::string>> configurations{
       {solver},
-      {solver, "scheme.flattening=strong-shocks"},
+      {solver, "scheme.flattening=none"},
       {solver, "scheme.weights=liu", "scheme.mesh=uniform"},
       {solver, "scheme.weights=z4", "scheme.variables=primitive"},
       {solver, "scheme.reconstruction=first-order", "scheme.time=euler"}};

@@ -2,7 +2,7 @@
 //
 // Each field is a named choice (registry.hpp) or a number. The defaults live here only, and are the
 // paper's scheme (section 4: MHLLCEP with its wave speeds (3.37), characteristic WENO3, TVD-RK3
-// (4.19)-(4.21), CFL 0.5) with three exceptions:
+// (4.19)-(4.21), CFL 0.5) with four exceptions:
 // - the WENO3 weights: the paper's Liu et al. 2018 indicators (`liu`, absolute eps = 1e-6) leave
 //   the characteristic acoustic amplitudes (~1e-3) nearly linear, and the scheme converges to wrong
 //   elastic precursors; the four-point z4 weights fix those and are third order on smooth data, but
@@ -11,14 +11,15 @@
 //   blended half and half with z-squared in a material that carries a jump strong for it (a captured
 //   shock; scheme/reconstruction.hpp, ZHybrid): third order on smooth data, and on the scene
 //   families (verification/families) it meets the criteria on more members than either, to N = 6400;
+// - the flattening at strong shocks (`strong-shocks`, MODEL.md 4.1): z-hybrid damps the ringing
+//   behind a 1000 m/s or overdriven plastic shock but does not remove it, and the plastic zone it
+//   leaves inside the yield surface gives those members s_xx L1 orders of 0.37; with the faces taken
+//   to first order there, no family member's order of u, sigma or s_xx is below 0.80. Elastic waves,
+//   weak plastic shocks and resolved smooth data keep the full reconstruction, bit for bit;
 // - the WENO3 mesh coefficients (`cell-widths`: the paper's uniform-mesh ones are second order on
 //   the Lagrangian mesh, whose widths follow the density) and
 // - the stress update (`average-rate`: (4.15) with the covariance term of the cell's volume average
 //   of s_xx, third order where (4.15) alone is second); solver/CONVENTIONS.md explains both.
-// `flattening=strong-shocks` (MODEL.md 4.1) is a candidate for the default, not yet the default: it
-// leaves the plastic zone behind strong shocks far nearer the yield surface, at a first-order strong
-// shock; the yield deficits of its that do not fall with N are imprints of ~1e-6 density errors
-// fixed in cells (MODEL.md 4.1).
 // kPaperOptions is the paper's configuration, reproduced as printed. Every output and golden
 // records the resolved struct (io/options_json.hpp).
 #pragma once
@@ -96,8 +97,8 @@ constexpr std::string_view choice_kind(WenoMesh) noexcept { return "WENO mesh co
 // ---- Strong-shock flattening ------------------------------------------------------------------
 enum class Flattening { none, strong_shocks };
 inline constexpr std::array<Choice<Flattening>, 2> kFlattenings{{
-    {"none", Flattening::none, "the faces as WENO3 reconstructs them (the paper's; the default)"},
-    {"strong-shocks", Flattening::strong_shocks, "in a material that can yield, WENO3's face increments scaled towards first order near a strong compression: by 1 - f, f rising from 0 to 1 as the largest compression jump |sigma_{j+1} - sigma_{j-1}| / (rho c^2) of the cells within two of the cell goes from 0.01 to 0.02 (above every metal's yield strain, so elastic precursors and weak plastic shocks keep the full reconstruction; scheme/reconstruction.hpp, ShockFlattening; MODEL.md 4.1). A nearly monotone captured strong shock leaves the plastic zone behind it on the yield surface, where WENO3's ringing unloads it (MODEL.md 1.8): on the scene families the worst yield deficit falls from 0.13 to 6e-3 and the overdriven members' s_xx orders rise from 0.37 to >= 0.91. Such shocks are first order, so their L1 errors are larger (~1.7x at the 800 m/s wilkins impact); smooth data and the paper's weak-shock scenes are untouched, bit for bit (WENO3 only; NOT the default: the few of its yield deficits that do not fall with N, up to 1.2e-3 at N = 6400, are imprints of ~1e-6 density errors fixed in cells, MODEL.md 4.1)"},
+    {"none", Flattening::none, "the faces as WENO3 reconstructs them (the paper's): behind 1000 m/s and overdriven plastic shocks z-hybrid's ringing leaves the plastic zone up to 0.13 inside the yield surface and s_xx L1 orders of 0.37 on the scene families (MODEL.md 4.1)"},
+    {"strong-shocks", Flattening::strong_shocks, "in a material that can yield, WENO3's face increments scaled towards first order near a strong compression: by 1 - f, f rising from 0 to 1 as the largest compression jump |sigma_{j+1} - sigma_{j-1}| / (rho c^2) of the cells within two of the cell goes from 0.01 to 0.02 (above every metal's yield strain, so elastic precursors and weak plastic shocks keep the full reconstruction; scheme/reconstruction.hpp, ShockFlattening; MODEL.md 4.1). The default: a nearly monotone captured strong shock leaves the plastic zone behind it on the yield surface, where WENO3's ringing unloads it (MODEL.md 1.8); on the scene families the worst yield deficit falls from 0.13 to 6e-3 and no member's L1 order of u, sigma or s_xx is below 0.80 (0.37 without it). Such shocks are first order with any reconstruction, so their L1 errors there are a constant factor larger (1.2-3.2x at the families' 1000 m/s and overdriven impacts); the paper's weak-shock scenes and smooth data are untouched, bit for bit (WENO3 only), unless a smooth compression's strain changes by more than 0.01 over two cells: Table 5.1's 10 % wave is flattened at N = 50, not from N = 100 on (MODEL.md 4.1). Its yield deficits that do not fall with N (up to 1.2e-3 at N = 6400) are imprints of ~1e-6 density errors fixed in cells, strains of <= 8.4e-6 (MODEL.md 4.1)"},
 }};
 constexpr std::span<const Choice<Flattening>> choices(Flattening) noexcept { return kFlattenings; }
 constexpr std::string_view choice_kind(Flattening) noexcept { return "flattening"; }
@@ -128,7 +129,7 @@ struct Options {
   WenoWeights weights = WenoWeights::z_hybrid;
   ReconVariables variables = ReconVariables::characteristic;
   WenoMesh mesh = WenoMesh::cell_widths;
-  Flattening flattening = Flattening::none;
+  Flattening flattening = Flattening::strong_shocks;
   TimeIntegrator time = TimeIntegrator::ssprk3;
   StressUpdate stress_update = StressUpdate::average_rate;
   double cfl = 0.5;

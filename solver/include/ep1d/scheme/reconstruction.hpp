@@ -199,7 +199,9 @@ struct ZHybrid {
 ///  - onset 1e-2 lies above every metal's yield strain Y0 / (2 mu) (at most 6.9e-3, tungsten), so an
 ///    elastic precursor, whose strain jump is at most twice that from a state on the opposite yield
 ///    surface, is flattened at most partly, and the paper's scenes (copper and aluminium at 20-100
-///    m/s, strain jumps below 7e-3) not at all: their runs are the same bit for bit;
+///    m/s, strain jumps below 7e-3) not at all: their runs are the same bit for bit. A smooth
+///    compression is flattened where its strain changes by more than 0.01 over two cells: the
+///    accuracy scene (Table 5.1) at N = 50, not from N = 100 on;
 ///  - reach 2: the cells whose four-point stencils see the jump;
 ///  - only in a material that can yield: plasticity is what makes the state behind a shock depend
 ///    on the path through it (MODEL.md 1.8); a fluid's shock keeps the full reconstruction.
