@@ -15,20 +15,18 @@ deep_json = sys.argv[4] if len(sys.argv) > 4 else None
 fam=json.load(open(fam_path))
 if ('deep' in fam['tiers']) != (deep_json is not None):
     raise SystemExit("the family has a deep tier: pass its check's JSON too" if deep_json is None else "the family has no deep tier")
-REASON_SHOCK=("behind a strong plastic or overdriven shock the passage of the captured shock leaves each cell a small density "
-  "overshoot that relaxes elastically and unloads the plastic zone: the yield deficit is that overshoot times (4/3) mu / "
-  "(2 Y0 / 3) (up to ~1e3 for these metals: 915 for beryllium, where with z-squared's weights a cell behind the 1000 m/s "
-  "beryllium -> molybdenum shock is 3.2e-3 inside the yield surface after a relative overshoot of 3.5e-6 in rho, ~4e-5 of the "
-  "shock's jump). The wake is an "
-  "odd-even pattern in rho, p and s_xx at constant sigma and u, frozen in the Lagrangian frame (a material mode: zero speed, "
-  "and the face solvers see only u and sigma, so nothing diffuses it). It is the same at CFL 0.2, with the rate update, the "
-  "uniform mesh coefficients and every face solver (the exact one and Rusanov included); z-squared's weights alone leave the "
-  "least (2.1e-3 there at N = 3200, the default's half of them 2.9e-3), characteristic-s halves it, z4 leaves up to 0.85 and "
-  "liu 0.14. First-order Godunov's shock is monotone (no deficit behind it); its deficit is the contact's start-up. The worst "
-  "value rises with N (beryllium -> molybdenum 1000: 1.4e-3, 2.1e-3, 2.9e-3 at N = 800, 1600, 3200) towards the freshly "
-  "shocked cells' value: the start-up's slow compression behind the shock "
-  "(p up ~1e-5 in its first 0.3 us) reloads the cells shocked early to yield, and it narrows with N. The sigma, u and rho "
-  "plateaus follow the wake through p (why a captured plastic shock leaves a deficit that does not fall with N: solver/MODEL.md 1.8)")
+REASON_SHOCK=("behind a strong plastic or overdriven shock, whose faces the default flattens to first order (solver/MODEL.md "
+  "4.1): a yield deficit fixed in the cells, the imprint of a density error of ~1e-6 magnified by (4/3) mu / (2 Y0 / 3) "
+  "(915 for beryllium). Two kinds are measured. The shock's start-up: tantalum -> beryllium 1000, region 2, is largest ~90 "
+  "cells from the contact at every N, 8.4e-4 at N = 3200 and 4.5e-4 at 6400, once the window's margin has moved past those "
+  "cells. The post-shock density's slow approach to its exact value: behind beryllium -> molybdenum 1000's shock (region 2) "
+  "it is under it for the first ~500 cells the shock crosses, which keeps the cells behind on the yield surface, then 1.2e-6 "
+  "over it, and the cells shocked after that unload by ~1e-3; the band of such cells grows with N (2.1e-5, 9.4e-4, 1.2e-3 "
+  "at N = 1600, 3200, 6400). The scheme is self-similar in cells (Solvers.ARiemannProblemIsSelfSimilarInCells), so an "
+  "imprint made a fixed number of cells from a wave has the same amplitude at every N, and a jump of rho and s_xx at "
+  "constant u and sigma is a contact-family mode of zero speed in mass coordinates, which nothing moves or diffuses "
+  "(solver/MODEL.md 1.8). u, sigma and rho in the same windows are at most 1.6e-5; without the flattening the deficits "
+  "are up to 0.13 and the overdriven members' s_xx orders 0.37")
 REASON_RESOLVED=("a state next to lead's elastic release wave (a jump of all of s_xx, 2 Y0 / 3, and of ~1 % of sigma): to "
   "N = 3200 the captured elastic front and the plastic fan's head are a few cells apart (lead-beryllium separation's region 1 "
   "spans 4, 11, 23 and 45 cells at N = 800 to 6400) and the measured cells are the edge of their smear; it converges once "
@@ -53,16 +51,23 @@ REASON_FREE=("the state behind a free surface's plastic release fan, on the tens
   "800, 3200 and 6400). First-order Godunov, whose path is monotone, leaves at most 3.4e-5 at N = 3200")
 REASON_ORDER=("fitted L1 order of a problem of elastic jumps and a contact (elastic-only, or just above the elastic "
   "limit where the plastic shock is weak): 0.80 to two digits, the asymptote of captured linearly degenerate-like jumps")
+REASON_FLAT=("a plateau behind a plastic shock strong enough for the default's flattening (strain jump above 0.01, "
+  "solver/MODEL.md 4.1) whose yield deficit stays at one value, below the plateau criterion, from N = 1600 on: "
+  "tungsten -> copper 300, region 3 (the copper): 1.1e-4, 6.7e-5 and 9.6e-5 at N = 1600, 3200 and 6400; aluminium -> "
+  "tungsten 300, region 2 (the aluminium): 2.5e-5, 2.5e-5 and 2.8e-5. An imprint fixed in cells, like those behind "
+  "the 1000 m/s shocks (their shortfalls): the scheme is self-similar in cells, so it keeps its amplitude at every N "
+  "(solver/MODEL.md 1.8). u, sigma and rho in the same windows fall, to at most 1.8e-6 at N = 6400; as a strain the "
+  "deficit is 1.4e-6 and 1.5e-7")
 REASON_FALL=("pre-asymptotic: the error rises at the finest refinement by less than a factor two while within a decade of "
   "the criterion (the region spans few cells at the coarse levels)")
-def reason(member, crit, where):
+def reason(member, crit, where, tier):
     if crit.startswith('order'):
         return REASON_ORDER if 'elastic' in member.split('/')[-1] or 'above-hel' in member else REASON_SHOCK
     if 'elastic-rarefaction' in where: return REASON_RESOLVED
     if 'plastic-rarefaction / contact' in where or 'contact / plastic-rarefaction' in where: return REASON_STARTUP
     if 'boundary /' in where or '/ boundary' in where: return REASON_FREE
     if 'rarefaction' in where: raise SystemExit("no recorded diagnosis for "+member+", "+where+": write one")
-    if crit=='falling': return REASON_FALL
+    if crit=='falling': return REASON_FALL if tier=='fast' else REASON_FLAT
     return REASON_SHOCK
 out=[]
 for tier,path in (('full',full_json),('fast',fast_json))+((('deep',deep_json),) if deep_json else ()):
@@ -77,7 +82,7 @@ for tier,path in (('full',full_json),('fast',fast_json))+((('deep',deep_json),) 
             else: bound=float('%.2g'%(1.5*v))
             e={"tier":tier,"member":m['member'],"criterion":c}
             if 'region' in mi: e["region"]=mi['region']
-            e.update({"bound":bound,"measured":float('%.3g'%v),"reason":reason(m['member'],c,where)})
+            e.update({"bound":bound,"measured":float('%.3g'%v),"reason":reason(m['member'],c,where,tier)})
             out.append(e)
 fam['shortfalls']=out
 open(fam_path,'w').write(json.dumps(fam,indent=1,ensure_ascii=False)+"\n")
