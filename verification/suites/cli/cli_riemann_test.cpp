@@ -9,11 +9,14 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
+#include "ep1d/core/options.hpp"
 #include "ep1d/exact/exact.hpp"
+#include "ep1d/io/model_json.hpp"
 #include "ep1d/riemann/solvers.hpp"
 
 #include "cli_runner.hpp"
@@ -197,6 +200,39 @@ TEST(CliList, ListsEveryRegistryTable) {
   EXPECT_EQ(j["materials"].size(), builtin_material_names().size());
   EXPECT_EQ(j["eos_types"].size(), 3u);
   EXPECT_EQ(j["solvers"][0]["name"], "mhllcep");
+}
+
+// Every table marks exactly one choice as the default and one as the paper's, and they are the
+// choices Options{} and kPaperOptions make (read back from the options JSON every output records).
+TEST(CliList, MarksTheDefaultAndThePapersChoiceInEveryTable) {
+  const CliResult r = run({"list", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto def = nlohmann::json::parse(io::to_json(Options{}).dump());
+  const auto paper = nlohmann::json::parse(io::to_json(kPaperOptions).dump());
+  const std::pair<const char*, const char*> tables[] = {
+      {"solvers", "riemann"}, {"wave_speeds", "wave_speeds"}, {"reconstructions", "reconstruction"},
+      {"weights", "weights"}, {"variables", "variables"},     {"meshes", "mesh"},
+      {"flattenings", "flattening"}, {"time", "time"},        {"stress_updates", "stress_update"}};
+  for (const auto& [table, key] : tables) {
+    int defaults = 0, papers = 0;
+    for (const auto& c : j[table]) {
+      if (c["default"].get<bool>()) {
+        ++defaults;
+        EXPECT_EQ(c["name"], def[key]) << table;
+      }
+      if (c["paper"].get<bool>()) {
+        ++papers;
+        EXPECT_EQ(c["name"], paper[key]) << table;
+      }
+    }
+    EXPECT_EQ(defaults, 1) << table;
+    EXPECT_EQ(papers, 1) << table;
+  }
+  // The scheme's one departure this table most needs to show: the default flattens, the paper does not.
+  const CliResult text = run({"list"});
+  EXPECT_NE(text.out.find("strong-shocks   [default] "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("none            [paper] "), std::string::npos) << text.out;
 }
 
 }  // namespace
