@@ -486,8 +486,14 @@ std::vector<std::string> write_reports(const ReportSpec& spec) {
     StudyResult result;
   };
   // The accuracy card's ladders and the variants' overrides; the paper's normalisation, one thread each.
+  // Every variant but the default runs without the flattening at strong shocks, as the suite's
+  // accuracy ladders do (verification/suites/harness/CMakeLists.txt): it also flattens this scene's
+  // wave at N = 50 (solver/MODEL.md 4.1), which would mix a first-order coarsest level into the
+  // orders of the choice a row names. The default's rows keep it.
   const auto acc_study = [&](std::string label, std::string_view ladder, std::string_view variant) {
     StudySpec st = card_study(spec.scenes_dir, spec.golden_dir, accuracy_card, accuracy_card.ladder(ladder), variant);
+    const bool names_flattening = std::ranges::any_of(st.sets, [](const std::string& s) { return s.starts_with("scheme.flattening="); });
+    if (variant != "default" && !names_flattening) st.sets.emplace_back("scheme.flattening=none");
     st.normalisation = Normalisation::paper;
     st.threads = 1;
     return AccStudy{std::move(label), std::move(st), {}};
