@@ -39,7 +39,7 @@ struct WenoTag {
   static constexpr WenoMesh mesh = M;
 };
 
-/// Calls f with the tag of the options' reconstruction (once per step).
+/// Calls f with the tag of the options' reconstruction (once per face sweep, sweeps.hpp).
 template <class F>
 void with_reconstruction(const Options& o, F&& f) {
   if (o.reconstruction == Reconstruction::first_order) return f(FirstOrderTag{});

@@ -3,15 +3,16 @@
 //   Step 1   the cells' primitives from the conserved totals                 (faces.hpp)
 //   Step 1b  scheme.variables=primitive: p of a cell as its cell average     (faces.hpp)
 //   Step 2   the face states: the segment and its ghosts (4.17)-(4.18) into a padded stencil,
-//            WENO3 (4.7)-(4.8) or first order, the radial return (3.40) of the faces (faces.hpp)
+//            WENO3 (4.7)-(4.8) or first order, the radial return (3.40) of the faces (sweeps.hpp, faces.hpp)
 //   Step 3   every node's Riemann problem: u*, sigma* (4.2), one retry-then-stop path; boundary
-//            nodes by their rules (nodes.hpp, boundaries.hpp)
+//            nodes by their rules (sweeps.hpp, nodes.hpp, boundaries.hpp)
 // then Step 4, the stage U = a U^(0) + b (U + dt L(U)) (4.19)-(4.21) with the radial return (stage.hpp).
 //
-// Dispatch: step() visits the Riemann solver kind, the wave speeds and the reconstruction once per
-// step; inside, each segment is visited once per stage with with_medium, each interface with
-// with_media. The loops over cells and faces are statically typed: no virtual call, std::function
-// or variant visit per face, and no allocation (every array is sized in the constructor).
+// Dispatch: each sweep visits the choices it depends on once per stage (sweeps.hpp: Step 2 the
+// reconstruction, Step 3 the Riemann solver and its wave speeds), and each segment's material once
+// per sweep with with_medium, each interface with with_media. The loops over cells and faces are
+// statically typed: no virtual call, std::function or variant visit per face, and no allocation
+// (every array is sized in the constructor).
 #include "ep1d/scheme/lagrangian.hpp"
 
 #include <algorithm>
@@ -24,9 +25,9 @@
 
 #include "ep1d/core/error.hpp"
 #include "faces.hpp"
-#include "nodes.hpp"
 #include "stage.hpp"
 #include "sweep_data.hpp"
+#include "sweeps.hpp"
 
 namespace ep1d::scheme {
 
@@ -39,12 +40,9 @@ struct LagrangianScheme::Impl {
     return op::segment_end(S.mesh_.material, seg, side, S.left_, S.right_);
   }
 
-  /// The operator L at the current state, Steps 1-3 (node results into u_star_, sigma_*). Each sweep
-  /// is a template over only what it depends on (the primitives over the EOS; the reconstruction
-  /// over EOS and reconstruction; the nodes over solver and wave speeds), so the solver x speeds x
-  /// reconstruction product is instantiated only in this thin driver, not in the kernels.
-  template <class Solver, class Speeds, class Recon>
-  static void evaluate(LagrangianScheme& S, const Solver& solver, Speeds ws, Recon recon) {
+  /// The operator L at the current state, Steps 1-3 (node results into u_star_, sigma_*).
+  static void evaluate(LagrangianScheme& S) {
+    const Options& o = S.options_;
     const auto& segs = S.mesh_.segments;
     const auto medium = [&](const Segment& seg, const auto& f) { return with_medium(S.materials_[seg.material], f); };
     using op::Side;
@@ -55,24 +53,17 @@ struct LagrangianScheme::Impl {
     const op::Cells c = cells(S);
     const op::Stencil st{S.stencil_values_, S.stencil_width_, S.stencil_mass_, S.stencil_jump_};
     // Step 1b: every segment's change first (a ghost reads its neighbour segment's p), then p += dp.
-    if constexpr (!std::is_same_v<Recon, op::FirstOrderTag>) {
-      if (S.options_.variables == ReconVariables::primitive) {
-        for (const Segment& seg : segs)
-          medium(seg, [&](const auto& m) {
-            op::average_pressures(m, c, seg, end(S, seg, Side::left), end(S, seg, Side::right), st, S.dp_);
-          });
-        for (std::size_t i = 0; i < S.p_.size(); ++i) S.p_[i] += S.dp_[i];
-      }
+    if (o.reconstruction != Reconstruction::first_order && o.variables == ReconVariables::primitive) {
+      for (const Segment& seg : segs)
+        medium(seg, [&](const auto& m) {
+          op::average_pressures(m, c, seg, end(S, seg, Side::left), end(S, seg, Side::right), st, S.dp_);
+        });
+      for (std::size_t i = 0; i < S.p_.size(); ++i) S.p_[i] += S.dp_[i];
     }
     // Step 2.
-    const op::Faces faces{S.face_left_, S.face_right_};
-    for (const Segment& seg : segs)
-      medium(seg, [&](const auto& m) {
-        op::reconstruct(m, c, seg, end(S, seg, Side::left), end(S, seg, Side::right), st, S.options_.flattening, faces,
-                        recon);
-      });
+    op::sweep_faces(o, segs, S.materials_, S.left_, S.right_, c, st, op::Faces{S.face_left_, S.face_right_});
     // Step 3.
-    op::solve_nodes(solver, ws, segs, S.materials_, S.left_, S.right_, op::ConstFaces{S.face_left_, S.face_right_}, c,
+    op::sweep_nodes(o, segs, S.materials_, S.left_, S.right_, op::ConstFaces{S.face_left_, S.face_right_}, c,
                     op::Nodes{S.u_star_, S.sigma_left_, S.sigma_right_});
   }
 
@@ -162,13 +153,7 @@ double LagrangianScheme::stable_dt(std::size_t step_index, double t) const {
   return options_.cfl * dt;
 }
 
-void LagrangianScheme::evaluate_nodes() {
-  with_riemann_solver(options_.riemann, [&](auto solver) {
-    with_wave_speeds(options_.wave_speeds, [&](auto ws) {
-      op::with_reconstruction(options_, [&](auto recon) { Impl::evaluate(*this, solver, ws, recon); });
-    });
-  });
-}
+void LagrangianScheme::evaluate_nodes() { Impl::evaluate(*this); }
 
 void LagrangianScheme::step(double dt) {
   std::copy(mesh_.x.begin(), mesh_.x.end(), x0_.begin());
@@ -178,17 +163,10 @@ void LagrangianScheme::step(double dt) {
   work0_ = work_;
   const std::span<const ShuOsherStage> stages =
       options_.time == TimeIntegrator::euler ? std::span<const ShuOsherStage>(kEuler) : std::span<const ShuOsherStage>(kSsprk3);
-  // Dispatch once per step: solver x wave speeds x reconstruction become types for the sweeps.
-  with_riemann_solver(options_.riemann, [&](auto solver) {
-    with_wave_speeds(options_.wave_speeds, [&](auto ws) {
-      op::with_reconstruction(options_, [&](auto recon) {
-        for (const ShuOsherStage& st : stages) {
-          Impl::evaluate(*this, solver, ws, recon);
-          Impl::update(*this, dt, st);
-        }
-      });
-    });
-  });
+  for (const ShuOsherStage& st : stages) {
+    Impl::evaluate(*this);
+    Impl::update(*this, dt, st);
+  }
 }
 
 Totals LagrangianScheme::totals() const noexcept {
