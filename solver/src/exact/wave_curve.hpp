@@ -300,11 +300,24 @@ class FanCurve {
  public:
   static constexpr int n = ChebRule::n;
   FanCurve() = default;
-  FanCurve(const Medium<E>& med, const ThermoState& ahead, double sgn, bool pl, double y_limit)
-      : m_(med), a_(ahead), sign_(sgn), plastic_(pl), y_limit_(y_limit) {
+  FanCurve(const Medium<E>& med, const ThermoState& ahead, double sgn, bool pl, double y_limit) {
+    reset(med, ahead, sgn, pl, y_limit);
+  }
+  /// The curve from `ahead`, as the constructor builds it, in place: no panel is built yet, and the
+  /// panel storage (kMaxPanels panels, ~10 KB) is reused rather than copied from a new curve.
+  void reset(const Medium<E>& med, const ThermoState& ahead, double sgn, bool pl, double y_limit) {
+    m_ = med;
+    a_ = ahead;
+    sign_ = sgn;
+    plastic_ = pl;
+    y_limit_ = y_limit;
     const LinearInE l = m_.eos.linear(a_.rho);
     b1_ = l.dB_drho;
     b0_ = l.B - b1_ * a_.rho;
+    np_ = 0;
+    y_cov_ = 0.0;
+    next_len_ = 0.0;
+    dead_ = false;
   }
   [[nodiscard]] const ThermoState& ahead() const noexcept { return a_; }
   [[nodiscard]] bool plastic() const noexcept { return plastic_; }
@@ -537,13 +550,13 @@ class SideCurve {
     // or plastic at once when K is yielded in tension (s = +s_y). Its panels are built on first use.
     const double y_min = std::log(Tolerances::min_density_ratio);
     if (!m_.plastic()) {
-      fan_k_ = FanCurve<E>(m_, k_, sign_, false, y_min);
+      fan_k_.reset(m_, k_, sign_, false, y_min);
     } else if (rho_t_ < k_.rho) {
-      fan_k_ = FanCurve<E>(m_, k_, sign_, false, std::fmax(std::log(rho_t_ / k_.rho), y_min));
+      fan_k_.reset(m_, k_, sign_, false, std::fmax(std::log(rho_t_ / k_.rho), y_min));
     } else {
       ThermoState kk = k_;
       kk.s = m_.s_yield();
-      fan_k_ = FanCurve<E>(m_, kk, sign_, true, y_min);
+      fan_k_.reset(m_, kk, sign_, true, y_min);
     }
   }
 
