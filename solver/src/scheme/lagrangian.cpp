@@ -21,7 +21,6 @@
 #include <limits>
 #include <span>
 #include <string>
-#include <type_traits>
 
 #include "ep1d/core/error.hpp"
 #include "faces.hpp"
