@@ -648,6 +648,14 @@ class SideCurve {
   /// lies on the right branch piece (else from the acoustic step off the piece's start), safeguarded
   /// by bisection of the piece's bracket; stops when the Newton step is below Tolerances::rho_step of rho
   /// (then u takes the step to first order).
+  ///
+  /// Which tension piece holds the target is decided by sigma at the tension yield state Y_t, whose
+  /// elastic fan runs out to rho_t (a dozen Chebyshev panels): a small tension target, the usual case,
+  /// is solved on the elastic piece without building them. The elastic bracket [rho_t, rho_K] is then
+  /// taken on trust until an iterate would leave it through rho_t or meets a non-finite state; only
+  /// then is Y_t built, and a target beyond it restarts on the plastic piece. An iterate with
+  /// sigma > target on the elastic piece confirms the bracket on its own (sigma is decreasing). Every
+  /// iterate is the one the bracket chosen from Y_t up front would give.
   [[nodiscard]] std::optional<SigmaPoint> at_sigma(double target, double rho_guess = 0.0) const {
     const double sk = k_.sigma();
     if (target == sk) {
@@ -655,7 +663,7 @@ class SideCurve {
       return SigmaPoint{k_.rho, k_.u, lk.du / lk.dsigma, 1.0 / lk.dsigma};
     }
     double lo, hi;
-    bool tension = target > sk;
+    const bool tension = target > sk;
     if (!tension) {
       // compression: elastic piece [rho_K, rho_c], then plastic / overdriven piece [rho_c, rho_max)
       lo = k_.rho;
@@ -664,77 +672,14 @@ class SideCurve {
         if (yc_.sigma() <= target) hi = rho_c_;
         else lo = rho_c_;
       }
-    } else {
-      // tension: elastic fan piece [rho_t, rho_K], then plastic fan piece down to the vacuum ratio
-      hi = k_.rho;
-      lo = Tolerances::min_density_ratio * k_.rho;
-      if (m_.plastic() && rho_t_ > 0.0 && rho_t_ < k_.rho) {
-        if (tension_yield_state().sigma() >= target) lo = rho_t_;
-        else hi = rho_t_;
-      }
+      return solve_sigma(target, rho_guess, lo, hi, false, false);
     }
-    double rho;
-    if (rho_guess > lo && rho_guess < hi) {
-      rho = rho_guess;
-    } else {
-      const double start = tension ? hi : lo;
-      const Local ls = local(start);
-      rho = start + (ls.sigma - target) / (-ls.dsigma);
-      // A target within one ulp of rho of the piece's start (a round-off-sized jump) rounds the
-      // acoustic step to zero: start from the neighbouring density, not from the bisection
-      // fallback, which on a long piece (no yield surface in reach: the fan runs to its c^2 = 0
-      // end) builds the fan's panels far out to the sound-speed limit for a sub-ulp target.
-      if (rho == start) rho = std::nextafter(start, tension ? lo : hi);
-      if (!(rho > lo && rho < hi)) rho = tension ? std::fmax(0.5 * start, 0.5 * (lo + hi)) : 0.5 * (lo + std::fmin(hi, 2.0 * start));
-    }
-    bool lo_checked = !tension || lo == rho_t_;  // the tension end: checked before the bracket relies on it
-    bool lo_beyond_end = false;  // the bracket's lower end lies beyond the end of the curve (c^2 <= 0)
-    for (std::uintmax_t it = 0; it < Tolerances::max_iter; ++it) {
-      const Local l = local(rho);
-      if (!std::isfinite(l.sigma) || !std::isfinite(l.u)) {
-        // beyond the end of the curve (c^2 <= 0): the bracket's lower end moves up
-        if (!tension) throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: non-finite shock state");
-        lo = rho;
-        lo_checked = true;
-        lo_beyond_end = true;
-        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) return std::nullopt;
-        rho = 0.5 * (lo + hi);
-        continue;
-      }
-      const double f = l.sigma - target;
-      if (f == 0.0) return SigmaPoint{rho, l.u, l.du / l.dsigma, 1.0 / l.dsigma};
-      if (f > 0.0) {
-        lo = rho;
-        lo_beyond_end = false;
-      } else {
-        hi = rho;
-      }
-      const double step = -f / l.dsigma;
-      if (std::abs(step) <= Tolerances::rho_step * rho) return SigmaPoint{rho + step, l.u + l.du * step, l.du / l.dsigma, 1.0 / l.dsigma};
-      double next = rho + step;
-      if (!(next > lo && next < hi)) {
-        if (!lo_checked && !(next > lo)) {
-          // Newton points past the vacuum end: is the target reachable at all? (A non-finite sigma
-          // there means the curve ends above it: the bisection below then finds that end.)
-          lo_checked = true;
-          const Local le = local(lo);
-          if (std::isfinite(le.sigma) && std::isfinite(le.u) && le.sigma < target) return std::nullopt;
-        }
-        next = 0.5 * (lo + hi);
-      }
-      if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) {
-        const Local lm = local(next);
-        if (!std::isfinite(lm.sigma)) return std::nullopt;
-        // Closed against the end of the curve with the target still beyond it (sigma < target at
-        // every finite point): the target is not on the curve. Returning the end point would make u
-        // constant beyond the end and give G(sigma) spurious roots there (fuzz finding 7).
-        if (lo_beyond_end && lm.sigma < target) return std::nullopt;
-        return SigmaPoint{next, lm.u, lm.du / lm.dsigma, 1.0 / lm.dsigma};
-      }
-      rho = next;
-    }
-    throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: no convergence (density at sigma = " +
-                       std::to_string(target) + ")");
+    // tension: elastic fan piece [rho_t, rho_K], then plastic fan piece down to the vacuum ratio
+    const double vacuum = Tolerances::min_density_ratio * k_.rho;
+    if (!(m_.plastic() && rho_t_ > 0.0 && rho_t_ < k_.rho)) return solve_sigma(target, rho_guess, vacuum, k_.rho, true, false);
+    const bool yt_known = yt_.has_value() || (rho_guess > vacuum && rho_guess < rho_t_);
+    if (yt_known && !(tension_yield_state().sigma() >= target)) return solve_sigma(target, rho_guess, vacuum, rho_t_, true, false);
+    return solve_sigma(target, rho_guess, rho_t_, k_.rho, true, !yt_known);
   }
 
   /// The tension end of the curve: the smallest density with c^2 > 0 (or the vacuum ratio), and sigma there.
@@ -777,6 +722,90 @@ class SideCurve {
   struct Local {
     double sigma, dsigma, u, du;
   };
+  /// at_sigma's iteration on one branch piece [lo, hi]. `trial`: the tension elastic piece, taken
+  /// before Y_t is known (at_sigma's comment); the first step that needs Y_t settles it, and a target
+  /// beyond Y_t restarts on the plastic piece [vacuum ratio, rho_t].
+  [[nodiscard]] std::optional<SigmaPoint> solve_sigma(double target, double rho_guess, double lo, double hi, bool tension,
+                                                      bool trial) const {
+    // true when the trial is settled on the elastic piece; false when the target lies beyond Y_t
+    const auto settle = [&] {
+      trial = false;
+      return tension_yield_state().sigma() >= target;
+    };
+    const auto plastic_piece = [&] {
+      return solve_sigma(target, rho_guess, Tolerances::min_density_ratio * k_.rho, rho_t_, true, false);
+    };
+    double rho;
+    if (rho_guess > lo && rho_guess < hi) {
+      rho = rho_guess;
+    } else {
+      const double start = tension ? hi : lo;
+      const Local ls = local(start);
+      rho = start + (ls.sigma - target) / (-ls.dsigma);
+      // A target within one ulp of rho of the piece's start (a round-off-sized jump) rounds the
+      // acoustic step to zero: start from the neighbouring density, not from the bisection
+      // fallback, which on a long piece (no yield surface in reach: the fan runs to its c^2 = 0
+      // end) builds the fan's panels far out to the sound-speed limit for a sub-ulp target.
+      if (rho == start) rho = std::nextafter(start, tension ? lo : hi);
+      if (!(rho > lo && rho < hi)) rho = tension ? std::fmax(0.5 * start, 0.5 * (lo + hi)) : 0.5 * (lo + std::fmin(hi, 2.0 * start));
+    }
+    bool lo_checked = !tension || lo == rho_t_;  // the tension end: checked before the bracket relies on it
+    bool lo_beyond_end = false;  // the bracket's lower end lies beyond the end of the curve (c^2 <= 0)
+    for (std::uintmax_t it = 0; it < Tolerances::max_iter; ++it) {
+      const Local l = local(rho);
+      if (!std::isfinite(l.sigma) || !std::isfinite(l.u)) {
+        if (trial && !settle()) return plastic_piece();
+        // beyond the end of the curve (c^2 <= 0): the bracket's lower end moves up
+        if (!tension) throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: non-finite shock state");
+        lo = rho;
+        lo_checked = true;
+        lo_beyond_end = true;
+        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) return std::nullopt;
+        rho = 0.5 * (lo + hi);
+        continue;
+      }
+      const double f = l.sigma - target;
+      if (f == 0.0) return SigmaPoint{rho, l.u, l.du / l.dsigma, 1.0 / l.dsigma};
+      if (f > 0.0) {
+        lo = rho;
+        lo_beyond_end = false;
+        trial = false;  // sigma(rho) > target on the elastic piece: the root lies on it
+      } else {
+        hi = rho;
+      }
+      const double step = -f / l.dsigma;
+      if (std::abs(step) <= Tolerances::rho_step * rho) {
+        if (trial && !(rho + step >= lo) && !settle()) return plastic_piece();
+        return SigmaPoint{rho + step, l.u + l.du * step, l.du / l.dsigma, 1.0 / l.dsigma};
+      }
+      double next = rho + step;
+      if (!(next > lo && next < hi)) {
+        if (trial && !(next > lo) && !settle()) return plastic_piece();
+        if (!lo_checked && !(next > lo)) {
+          // Newton points past the vacuum end: is the target reachable at all? (A non-finite sigma
+          // there means the curve ends above it: the bisection below then finds that end.)
+          lo_checked = true;
+          const Local le = local(lo);
+          if (std::isfinite(le.sigma) && std::isfinite(le.u) && le.sigma < target) return std::nullopt;
+        }
+        next = 0.5 * (lo + hi);
+      }
+      if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) {
+        if (trial && !settle()) return plastic_piece();
+        const Local lm = local(next);
+        if (!std::isfinite(lm.sigma)) return std::nullopt;
+        // Closed against the end of the curve with the target still beyond it (sigma < target at
+        // every finite point): the target is not on the curve. Returning the end point would make u
+        // constant beyond the end and give G(sigma) spurious roots there (fuzz finding 7).
+        if (lo_beyond_end && lm.sigma < target) return std::nullopt;
+        return SigmaPoint{next, lm.u, lm.du / lm.dsigma, 1.0 / lm.dsigma};
+      }
+      rho = next;
+    }
+    throw PhysicsError(std::string("exact solver, ") + side_name(side_) + " side: no convergence (density at sigma = " +
+                       std::to_string(target) + ")");
+  }
+
   [[nodiscard]] Local local(double rho) const {
     if (rho > k_.rho) {
       const double sy = m_.s_yield();
