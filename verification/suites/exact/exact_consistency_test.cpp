@@ -283,6 +283,59 @@ TEST(ExactConsistency, AVanishingJumpMovesAtTheSoundSpeed) {
   }
 }
 
+TEST(ExactConsistency, ATensionTargetFindsItsPieceBeforeAndAfterTheYieldStateIsBuilt) {
+  // SideCurve::at_sigma solves a tension target on the elastic fan piece [rho_t, rho_K] on trial,
+  // before the tension yield state Y_t (the fan's end at rho_t) is built, and restarts on the plastic
+  // piece when the target lies beyond sigma(Y_t). A curve that has built Y_t first decides the piece
+  // up front. Both must return the same density on the same piece, for targets from a few Pa of
+  // tension to far beyond Y_t, and within a few ulp of sigma(Y_t) on either side of it. They differ
+  // only in the fan's panel layout (a panel's length follows the first density asked of it), so
+  // the densities agree to the Newton stop (Tolerances::rho_step, 4 ulp of rho, on each curve) plus
+  // the panels' round-off: 4e-15 relative, 18 ulp (measured: at most 1 ulp, 2.2e-16).
+  std::mt19937_64 rng(20261225);
+  int beyond = 0, within = 0, states = 0;
+  double worst = 0.0;
+  for (const char* name : {"copper", "aluminium", "tantalum", "steel-304", "tungsten", "lead", "beryllium", "nickel"}) {
+    const Material& mat = builtin_material(name);
+    for (int i = 0; i < 12; ++i) {
+      const State k = test::random_state(rng, mat, test::Regime::elastic, 300.0);
+      ++states;
+      with_medium(mat, [&](const auto& md) {
+        const exact::SideCurve probe(md, with_energy(md, k), exact::Side::left);
+        const double sk = probe.ahead().sigma(), syt = probe.tension_yield_state().sigma();
+        ASSERT_GT(syt, sk);
+        const double ulp = std::nextafter(syt, 2.0 * std::abs(syt) + 1.0) - syt;
+        const double gap = syt - sk;
+        for (const double target : {sk + 1.0, sk + 1e-6 * gap, sk + 0.5 * gap, syt - 4.0 * ulp, syt - ulp, syt,
+                                    syt + ulp, syt + 4.0 * ulp, syt + 0.5 * gap, syt + 2.0 * gap}) {
+          SCOPED_TRACE(std::string(name) + " K = " + test::to_string(k) + " target - sigma(Y_t) = " +
+                       std::to_string(target - syt) + " Pa");
+          const exact::SideCurve trial(md, with_energy(md, k), exact::Side::left);
+          const exact::SideCurve decided(md, with_energy(md, k), exact::Side::left);
+          (void)decided.tension_yield_state();
+          const auto a = trial.at_sigma(target);
+          const auto b = decided.at_sigma(target);
+          ASSERT_EQ(a.has_value(), b.has_value());
+          if (!a) continue;
+          worst = std::fmax(worst, std::abs(a->rho - b->rho) / b->rho);
+          EXPECT_EQ(a->rho < trial.rho_tension_yield(), b->rho < decided.rho_tension_yield()) << "not the same piece";
+          if (target > syt + 4.0 * ulp) {
+            EXPECT_LT(a->rho, trial.rho_tension_yield()) << "a target beyond Y_t lies on the plastic fan";
+            ++beyond;
+          } else if (target < syt - 4.0 * ulp) {
+            EXPECT_GT(a->rho, trial.rho_tension_yield()) << "a target short of Y_t lies on the elastic fan";
+            ++within;
+          }
+        }
+      });
+    }
+  }
+  // every state's targets were solved: three short of Y_t and two beyond it
+  EXPECT_EQ(within, 3 * states);
+  EXPECT_EQ(beyond, 2 * states);
+  EXPECT_LE(worst, 4e-15);
+}
+
 TEST(ExactConsistency, MirrorImagesEndAlikeAtTheTensionEnd) {
   // Fuzzer findings (verification/fuzz/findings, items 5, 7, 8): separating states deep in tension,
   // where the star stress lies at the tension end of a wave curve. A problem and its mirror image
