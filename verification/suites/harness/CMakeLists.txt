@@ -73,13 +73,13 @@ ep1d_accuracy_ladder(smooth-z-3200 smooth "convergence;slow" 600 --set scheme.we
 ep1d_accuracy_ladder(smooth-hllce-z4-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.riemann=hllce --set scheme.flattening=none)
 ep1d_accuracy_ladder(smooth-z4-plastic-aware-3200 smooth "convergence;slow" 600 --set scheme.weights=z4 --set scheme.wave_speeds=plastic-aware --set scheme.flattening=none)
 ep1d_accuracy_ladder(smooth-first-order-3200 smooth "convergence;slow" 600 --set scheme.reconstruction=first-order --set scheme.time=euler)
-# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) costs ~50 us a call: the
-# card's shorter ladder "smooth-exact-solver", N = 50, 100, 200 against N = 800 (the same ratio 4;
-# about 3.5 min each).
-ep1d_accuracy_ladder(smooth-z4-exact-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact --set scheme.flattening=none)
-ep1d_accuracy_ladder(smooth-z4-exact-shock-800 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock --set scheme.flattening=none)
+# The exact solver at every node (riemann=exact, wave_speeds=exact-shock) makes a run some 16 times
+# MHLLCEP's (callgrind, N = 50: the node sweep 66 times): the card's shorter ladder
+# "smooth-exact-solver", N = 50 to 400 against N = 1600 (the same ratio 4; about a minute each).
+ep1d_accuracy_ladder(smooth-z4-exact-1600 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.riemann=exact --set scheme.flattening=none)
+ep1d_accuracy_ladder(smooth-z4-exact-shock-1600 smooth-exact-solver "convergence;slow" 900 --set scheme.weights=z4 --set scheme.wave_speeds=exact-shock --set scheme.flattening=none)
 set(EP1D_SMOOTH_FIXTURES accuracy_smooth-z-3200 accuracy_smooth-hllce-z4-3200 accuracy_smooth-z4-plastic-aware-3200
-    accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-800 accuracy_smooth-z4-exact-shock-800
+    accuracy_smooth-first-order-3200 accuracy_smooth-z4-exact-1600 accuracy_smooth-z4-exact-shock-1600
     accuracy_smooth-z4-3200 accuracy_smooth-liu-3200 accuracy_smooth-js-3200
     accuracy_smooth-z4-characteristic-s-3200 accuracy_smooth-z4-primitive-3200
     accuracy_smooth-z4-primitive-eos-3200 accuracy_smooth-z4-uniform-3200

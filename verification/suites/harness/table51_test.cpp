@@ -223,9 +223,9 @@ TEST(SmoothOrders, EveryWaveSpeedStrategyAndTheExactSolverKeepThirdOrder) {
   // On smooth data the two face states of a node differ by O(h^3), so the solver and its wave-speed
   // estimate change the dissipation at that order only. Measured L1 orders (z4): plastic-aware
   // 2.97-3.16 (N = 50 -> 800, as paper: nothing yields here); riemann=exact and
-  // wave_speeds=exact-shock 2.99-3.16 (N = 50 -> 200), Linf >= 2.98. Bounds: L1 2.9 and Linf 2.5,
+  // wave_speeds=exact-shock 2.98-3.16 (N = 50 -> 400), Linf >= 2.97. Bounds: L1 2.9 and Linf 2.5,
   // as for the third-order choices above.
-  for (const char* study : {"smooth-z4-plastic-aware-3200", "smooth-z4-exact-800", "smooth-z4-exact-shock-800"})
+  for (const char* study : {"smooth-z4-plastic-aware-3200", "smooth-z4-exact-1600", "smooth-z4-exact-shock-1600"})
     check_design({study, 2.9, 2.5, nullptr, 0.0});
 }
 
