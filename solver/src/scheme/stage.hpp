@@ -41,7 +41,6 @@ enum class Deviator { none, rate, average_rate };
 template <Deviator D, bool Yield>
 void update_segment(const Segment& seg, bool wrap, double dt, ShuOsherStage st, double k43mu, double y0,
                     ConstNodes nodes, std::span<const double> u, ConservedStart u0, Conserved U) {
-  const double a = st.a, b = st.b;
   // average-rate reads s and u of both neighbours (the stage's values: s before this loop writes
   // it); across a segment end only the periodic wrap of a one-material domain is a neighbour, and
   // an end cell without one takes (4.15) alone.
@@ -56,8 +55,8 @@ void update_segment(const Segment& seg, bool wrap, double dt, ShuOsherStage st, 
     const double ur = nodes.u_star[i + 1], ul = nodes.u_star[i];
     const double dmom = sr - sl;
     const double de = sr * ur - sl * ul;
-    U.momentum[i] = a * u0.momentum[i] + b * (U.momentum[i] + dt * dmom);
-    U.energy[i] = a * u0.energy[i] + b * (U.energy[i] + dt * de);
+    U.momentum[i] = stage_value(st, u0.momentum[i], U.momentum[i], dt * dmom);
+    U.energy[i] = stage_value(st, u0.energy[i], U.energy[i], dt * de);
     if constexpr (D != Deviator::none) {
       // Step 4a (4.15): the rate form; average-rate adds the covariance term.
       const double dx = U.x[i + 1] - U.x[i];
@@ -75,7 +74,7 @@ void update_segment(const Segment& seg, bool wrap, double dt, ShuOsherStage st, 
         s_left = s_own;
       }
       // Step 4b: the radial return (3.40) after every stage (a material with a yield surface only).
-      const double s_trial = a * u0.s[i] + b * (s_own + ds);
+      const double s_trial = stage_value(st, u0.s[i], s_own, ds);
       U.s[i] = Yield ? radial_return(s_trial, y0) : s_trial;
     }
   }
@@ -88,7 +87,6 @@ inline void shu_osher_stage(std::span<const Segment> segs, std::span<const Mater
                             std::span<const double> u, ConservedStart u0, const BoundaryWork& work0, Conserved U,
                             BoundaryWork& work) {
   const std::size_t n = U.momentum.size();
-  const double a = st.a, b = st.b;
   const bool average_update = stress_update == StressUpdate::average_rate;
   for (const Segment& seg : segs) {
     const Material& mat = materials[seg.material];
@@ -110,10 +108,10 @@ inline void shu_osher_stage(std::span<const Segment> segs, std::span<const Mater
   // Step 4c: the boundary ledger (BoundaryWork), with the same weights.
   const double bm = nodes.sigma_left[n] - nodes.sigma_right[0];
   const double be = nodes.sigma_left[n] * nodes.u_star[n] - nodes.sigma_right[0] * nodes.u_star[0];
-  work.momentum = a * work0.momentum + b * (work.momentum + dt * bm);
-  work.energy = a * work0.energy + b * (work.energy + dt * be);
+  work.momentum = stage_value(st, work0.momentum, work.momentum, dt * bm);
+  work.energy = stage_value(st, work0.energy, work.energy, dt * be);
   // Step 4d (4.2): nodes move with u*, with the same weights.
-  for (std::size_t j = 0; j <= n; ++j) U.x[j] = a * u0.x[j] + b * (U.x[j] + dt * nodes.u_star[j]);
+  for (std::size_t j = 0; j <= n; ++j) U.x[j] = stage_value(st, u0.x[j], U.x[j], dt * nodes.u_star[j]);
 }
 
 }  // namespace ep1d::scheme::op

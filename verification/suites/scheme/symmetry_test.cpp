@@ -98,11 +98,14 @@ TEST_P(Solvers, HypoElasticMaterialsRunTheElasticImpactWithoutYieldChecks) {
 TEST_P(Solvers, StationaryContactStaysAtRest) {
   // Cu | Al at equal sigma = -1.03 GPa and u = 0, with different p and s on the two sides (Cu
   // p = 1 GPa, s = -30 MPa; Al p = 0.98 GPa, s = -50 MPa), walls at both ends. The exact solution
-  // is the initial data. Ghost cells (4.17)-(4.18) reproduce the own cell here and both solvers
-  // return u* = 0, sigma* = sigma at the contact, so everything stays put: u within 1e-9 m/s and
-  // p, s within 1e-10 of 1 GPa. Measured: |u| = 0; p and s drift together (sigma unchanged) by
-  // 1.05e-3 Pa = 1e-12 relative, the round-off of p = A(rho) + B e with A ~ 1 GPa, carried by the
-  // stationary (u, sigma)-preserving mode r_2.
+  // is the initial data. Ghost cells (4.17)-(4.18) reproduce the own cell here and the solvers
+  // return u* = 0, sigma* = sigma at the contact to round-off, so everything stays put. The node
+  // positions keep their initial values bit for bit where u* = 0 (stage_value, lagrangian.hpp), so
+  // rho and p do too; what is left is the characteristic projection's round-off in the face states,
+  // sigma* an ulp off sigma, which moves the nodes by u* ~ 1e-14 m/s and s by ~1e-7 Pa. Measured
+  // (every solver): |u| <= 1.2e-14 m/s, p exact, s and sigma within 2.9e-7 Pa. Bounds: u 1e-12 m/s,
+  // p, s and sigma 1e-5 Pa (1e-14 of 1 GPa), about 35 times the measured drift; an ulp of a node
+  // position in each stage (ulp(x)/dx ~ 1e-14 of a cell's width here) moves p by ~1e-3 Pa.
   const std::string solver = GetParam();
   const io::Json doc = io::Json::parse(R"({
     "name": "stationary-contact",
@@ -119,12 +122,12 @@ TEST_P(Solvers, StationaryContactStaysAtRest) {
   ASSERT_GT(r.steps, 50u);
   for (std::size_t i = 0; i < r.cells.x.size(); ++i) {
     const bool cu = i < 40;
-    EXPECT_LE(std::abs(r.cells.u[i]), 1e-9) << "cell " << i;
-    EXPECT_NEAR(r.cells.p[i], cu ? 1e9 : 0.98e9, 1e-10 * 1e9) << "cell " << i;
-    EXPECT_NEAR(r.cells.s[i], cu ? -3e7 : -5e7, 1e-10 * 1e9) << "cell " << i;
-    EXPECT_NEAR(r.cells.sigma[i], -1.03e9, 1e-12 * 1.03e9) << "cell " << i;
+    EXPECT_LE(std::abs(r.cells.u[i]), 1e-12) << "cell " << i;
+    EXPECT_NEAR(r.cells.p[i], cu ? 1e9 : 0.98e9, 1e-5) << "cell " << i;
+    EXPECT_NEAR(r.cells.s[i], cu ? -3e7 : -5e7, 1e-5) << "cell " << i;
+    EXPECT_NEAR(r.cells.sigma[i], -1.03e9, 1e-5) << "cell " << i;
   }
-  EXPECT_LE(max_abs(r.node_u), 1e-9);
+  EXPECT_LE(max_abs(r.node_u), 1e-12);
 }
 
 double mirror_defect(const std::string& solver, const std::string& reconstruction, const std::string& weights = "liu") {

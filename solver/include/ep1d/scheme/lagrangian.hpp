@@ -54,6 +54,18 @@ struct ShuOsherStage {
 };
 inline constexpr ShuOsherStage kSsprk3[3] = {{0.0, 1.0}, {0.75, 0.25}, {1.0 / 3.0, 2.0 / 3.0}};
 inline constexpr ShuOsherStage kEuler[1] = {{0.0, 1.0}};
+static_assert(kSsprk3[0].a + kSsprk3[0].b == 1.0 && kSsprk3[1].a + kSsprk3[1].b == 1.0 &&
+                  kSsprk3[2].a + kSsprk3[2].b == 1.0 && kEuler[0].a + kEuler[0].b == 1.0,
+              "stage_value relies on a + b = 1");
+
+/// One stage of one value, a U^(0) + b (U + inc) with inc = dt L(U), evaluated as
+/// U^(0) + b ((U - U^(0)) + inc) (the same, since a + b = 1): a value whose increments are zero
+/// keeps U^(0) bit for bit. The two-product form rounds a U^(0) + b U^(0) to within an ulp of
+/// U^(0), and for a node position an ulp of x is ulp(x)/dx of a cell's width, a density change
+/// that grows with N; a state at rest then fills with pressure noise it cannot have.
+[[nodiscard]] constexpr double stage_value(ShuOsherStage st, double u0, double u, double inc) noexcept {
+  return u0 + st.b * ((u - u0) + inc);
+}
 
 /// Node velocity of a free surface (sigma* = 0) on the LEFT of a cell whose face state is w (the
 /// one-sided Riemann problem; mirror u -> -u for a free surface on the right).
