@@ -654,8 +654,9 @@ class SideCurve {
   /// is solved on the elastic piece without building them. The elastic bracket [rho_t, rho_K] is then
   /// taken on trust until an iterate would leave it through rho_t or meets a non-finite state; only
   /// then is Y_t built, and a target beyond it restarts on the plastic piece. An iterate with
-  /// sigma > target on the elastic piece confirms the bracket on its own (sigma is decreasing). Every
-  /// iterate is the one the bracket chosen from Y_t up front would give.
+  /// sigma > target on the elastic piece confirms the bracket on its own (sigma is decreasing). The
+  /// iterates are those of the bracket chosen from Y_t up front; their values can differ from them
+  /// in the last ulp, since a fan's panel lengths follow the order of the densities asked of it.
   [[nodiscard]] std::optional<SigmaPoint> at_sigma(double target, double rho_guess = 0.0) const {
     const double sk = k_.sigma();
     if (target == sk) {
