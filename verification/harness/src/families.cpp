@@ -601,11 +601,12 @@ MemberCheck check_member(const FamilyMember& m, const FamilySpec& spec, const Fa
       miss("plateau", where, fine.worst(), crit.plateau_max, region, fine.worst_field(), as_strain);
     // "Falling with N" is asked of a plateau whose error is still within a decade of the criterion.
     // Below a tenth of it the figures sit at the scheme's floor for that state and move between
-    // levels both ways: u, sigma and rho at post-shock noise (1e-9 to 1e-6), and the yield deficit
-    // of a plastic plateau, the ratchet of sigma's noise and start-up excursions in time magnified
-    // some 2 to 20 times by the elastic unloading (solver/MODEL.md 1.8, "A plastic plateau records
-    // the history of its stress": the deep tier's deficits of a few 1e-6 that do not fall from
-    // N = 3200 to 6400, each measured there).
+    // levels both ways: u, sigma and rho at post-shock noise (1e-9 to 1e-6) or, in a moving state,
+    // the node positions' round-off (solver/MODEL.md 7.4), and the yield deficit of a plastic
+    // plateau, the ratchet of sigma's noise and start-up excursions in time magnified some 2 to 20
+    // times by the elastic unloading (solver/MODEL.md 1.8, "A plastic plateau records the history
+    // of its stress": the deep tier's deficits of 5e-7 to 6e-6 that do not fall from N = 3200 to
+    // 6400, three of them traced in time there).
     else if (fine.worst() > kFallingFloor * crit.plateau_max && !p.falling())
       miss("falling", where, fine.worst(), 0.0, region, fine.worst_field(), as_strain);
     if (fine.yield_deficit) {
